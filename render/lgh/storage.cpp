@@ -1,0 +1,140 @@
+#include "render/lgh/storage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "render/vk/context.h"
+
+namespace render::lgh {
+namespace {
+
+constexpr const char* k_names[6] = {"lgh.header", "lgh.bits", "lgh.ranks", "lgh.keys", "lgh.sums", "lgh.lights"};
+
+rt::Result<vk::Buffer> make(vk::Context& ctx, VkDeviceSize size, const char* name,
+                            VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) {
+    return vk::Buffer::create(ctx, {std::max<VkDeviceSize>(size, 16), usage, vk::MemoryUsage::gpu, name});
+}
+
+}  // namespace
+
+rt::Result<LghStorage> LghStorage::create(vk::Context& ctx, const LghCapacity& capacity) {
+    LghStorage s;
+    GL_TRY(s.reserve(ctx, capacity));
+    return s;
+}
+
+rt::Status LghStorage::reserve(vk::Context& ctx, const LghCapacity& capacity) {
+    if (header_ && capacity == capacity_) return {};
+    if (capacity.max_levels < 1 || capacity.max_levels > shared::k_lgh_max_levels)
+        return rt::Error{rt::str("LGH storage: ", capacity.max_levels, " levels (1..", shared::k_lgh_max_levels, ")")};
+    capacity_ = capacity;
+    capacity_.vertices = std::max(capacity_.vertices, 1u);
+    const BitmapLayout b = layout();
+    const uint64_t v = capacity_.vertices;
+    const uint64_t sums_bytes = v * sums_bytes_per_vertex(capacity_.accumulation);
+    if (sums_bytes > (uint64_t(1) << 31))
+        return rt::Error{rt::str("LGH storage: ", v, " vertices need ", sums_bytes, " bytes of raw sums (over 2 GiB)")};
+    // The build's read-only shaders read the header as a uniform buffer (shaders/lgh/common.glsl).
+    GL_TRY_ASSIGN(header_, make(ctx, sizeof(shared::LghHeader), k_names[0],
+                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
+    GL_TRY_ASSIGN(bits_, make(ctx, (uint64_t(b.total_words) + 1) * 4, k_names[1]));
+    GL_TRY_ASSIGN(ranks_, make(ctx, (uint64_t(b.total_words) + 1) * 4, k_names[2]));
+    GL_TRY_ASSIGN(keys_, make(ctx, v * 4, k_names[3]));
+    GL_TRY_ASSIGN(sums_, make(ctx, sums_bytes, k_names[4]));
+    GL_TRY_ASSIGN(lights_, make(ctx, v * sizeof(shared::GridLight), k_names[5]));
+    // A header with no levels until the first build, so an import before it reads as empty.
+    shared::LghHeader h{};
+    GL_TRY(vk::upload(ctx, header_, &h, sizeof(h)));
+    for (auto& st : states_) st = {};
+    built_ = false;
+    return {};
+}
+
+uint64_t lgh_storage_bytes(const LghCapacity& capacity) {
+    const BitmapLayout b = bitmap_layout(capacity.max_levels);
+    const uint64_t v = std::max(capacity.vertices, 1u);
+    auto sz = [](uint64_t x) { return std::max<uint64_t>(x, 16); };
+    return sz(sizeof(shared::LghHeader)) + 2 * sz((uint64_t(b.total_words) + 1) * 4) + sz(v * 4) +
+           sz(v * sums_bytes_per_vertex(capacity.accumulation)) + sz(v * sizeof(shared::GridLight));
+}
+
+uint64_t LghStorage::bytes() const {
+    return header_.size() + bits_.size() + ranks_.size() + keys_.size() + sums_.size() + lights_.size();
+}
+
+LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
+    const vk::Buffer* bufs[6] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_};
+    for (int i = 0; i < 6; ++i) {
+        graph::ImportedBuffer ib;
+        ib.buffer = bufs[i]->handle();
+        ib.size = bufs[i]->size();
+        ib.state = states_[i];
+        handles_[i] = graph.import_buffer(k_names[i], ib);
+    }
+    LghHandles h;
+    h.header = handles_[0];
+    h.bits = handles_[1];
+    h.ranks = handles_[2];
+    h.keys = handles_[3];
+    h.sums = handles_[4];
+    h.lights = handles_[5];
+    return h;
+}
+
+void LghStorage::end_frame(const graph::FrameGraph& graph, bool rebuilt) {
+    for (int i = 0; i < 6; ++i) {
+        const graph::ResourceState s = graph.final_state(handles_[i]);
+        if (s.stage != 0) states_[i] = s;
+    }
+    if (rebuilt) built_ = true;
+}
+
+rt::Result<shared::LghHeader> LghStorage::read_header(vk::Context& ctx) const {
+    shared::LghHeader h{};
+    GL_TRY(vk::download(ctx, header_, &h, sizeof(h)));
+    return h;
+}
+
+rt::Result<std::vector<shared::GridLight>> LghStorage::read_lights(vk::Context& ctx, const shared::LghHeader& h) const {
+    const uint32_t n = std::min(h.lights, capacity_.vertices);
+    return vk::download_vector<shared::GridLight>(ctx, lights_, n);
+}
+
+rt::Result<std::vector<uint32_t>> LghStorage::read_keys(vk::Context& ctx, const shared::LghHeader& h) const {
+    return vk::download_vector<uint32_t>(ctx, keys_, std::min(h.vertices, capacity_.vertices));
+}
+
+rt::Result<std::vector<shared::LghSums>> LghStorage::read_sums(vk::Context& ctx, const shared::LghHeader& h) const {
+    if (capacity_.accumulation != Accumulation::float32)
+        return rt::Error{"LGH storage: read_sums() of a fixed-point hierarchy (use read_fixed)"};
+    GL_TRY_ASSIGN(auto out, vk::download_vector<shared::LghSums>(ctx, sums_, std::min(h.vertices, capacity_.vertices)));
+    for (auto& s : out) s.s2.w = s.s3.w = s.s4.w = 0.0f;   // never stored (shaders/lgh/sums.glsl)
+    return out;
+}
+
+rt::Result<std::vector<shared::LghFixed>> LghStorage::read_fixed(vk::Context& ctx, const shared::LghHeader& h) const {
+    if (capacity_.accumulation != Accumulation::fixed64)
+        return rt::Error{"LGH storage: read_fixed() of a float hierarchy (use read_sums)"};
+    GL_TRY_ASSIGN(auto out, vk::download_vector<shared::LghFixed>(ctx, sums_, std::min(h.vertices, capacity_.vertices)));
+    for (auto& f : out) f.s2.w = f.s3.w = f.s4.w = 0;
+    return out;
+}
+
+rt::Result<bool> LghStorage::fit(vk::Context& ctx, const shared::LghHeader& h) {
+    if ((h.overflow & 2u) != 0)
+        return rt::Error{rt::str("LGH build: the heavy-cell queue overflowed (a bug: it is sized for the worst case): ",
+                                 h.heavy_vertices, " heavy cells in ", h.heavy_chunks, " chunks, ", h.cells, " cells, ",
+                                 h.valid_vpls, " valid VPLs, ", h.levels, " levels")};
+    const uint32_t need = std::max(h.required_vertices, 1u);
+    const double dense = double(layout().dense_vertices);
+    // Grow on overflow; shrink when under 40 % is used; either way to what the build needed + 10 %.
+    if (h.overflow == 0 && double(need) >= 0.4 * double(capacity_.vertices)) return false;
+    LghCapacity c = capacity_;
+    c.vertices = uint32_t(std::min(std::ceil(double(need) * 1.1) + 1024.0, dense));
+    if (c.vertices == capacity_.vertices) return false;
+    GL_TRY(reserve(ctx, c));
+    return true;
+}
+
+}  // namespace render::lgh

@@ -1,0 +1,84 @@
+// The persistent LGH, owned by the renderer and imported into each frame's graph: the header, the occupancy
+// bitmap and its ranks, the stored vertices' keys and raw sums, and the GridLight instance buffer. A frame whose
+// VPLs changed rebuilds it (add_lgh_build); otherwise the frame imports it as it is (import_lgh).
+//
+// Memory scales with the occupied vertices, not the dense grids: per stored vertex 4 B key + 80 B raw sums
+// (160 B fixed point) + 64 B GridLight; the dense part is the bitmap and its ranks, 2 x 1 bit per dense
+// vertex. Buffer layouts (all arrays reached by device address, see shaders/lgh/common.glsl):
+//   header  shared::LghHeader
+//   bits    uint[total_words + 1]    levels' occupancy, concatenated: level-1 cells, then levels 1..L
+//   ranks   uint[total_words + 1]    exclusive prefix popcount of bits (ranks[total_words] = all set bits)
+//   keys    uint[vertices]           packed grid coordinates (shared::lgh_pack_vertex), storage order
+//   sums    shared::LghSums[vertices] (LghFixed in fixed point), s0..s4 per vertex (.w of s2..s4 unused)
+//   lights  shared::GridLight[vertices], header.lights of them valid, level by level
+#pragma once
+#include <vector>
+
+#include "render/graph/graph.h"
+#include "render/lgh/params.h"
+#include "render/vk/buffer.h"
+#include "shared/lgh.h"
+#include "shared/lgh_fixed.h"
+
+namespace render::vk {
+class Context;
+}
+
+namespace render::lgh {
+
+// The LGH's resources as graph handles (the versions the last pass of a build wrote, or the imports).
+struct LghHandles {
+    graph::BufferHandle header, lights, sums, keys, bits, ranks;
+    bool rebuilt = false;   // built this frame (false: imported as last frame left it)
+};
+
+// Bytes an LghStorage of this capacity allocates (what LghStorage::bytes() reports after reserve()), without
+// allocating: for memory budgets (e.g. 10M VPLs within 1 GiB, bench lgh-build).
+uint64_t lgh_storage_bytes(const LghCapacity& capacity);
+
+class LghStorage {
+public:
+    LghStorage() = default;
+    static rt::Result<LghStorage> create(vk::Context& ctx, const LghCapacity& capacity);
+    // Reallocates when the capacity differs (the contents are then lost: built() becomes false).
+    rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
+
+    const LghCapacity& capacity() const { return capacity_; }
+    BitmapLayout layout() const { return bitmap_layout(capacity_.max_levels); }
+    // A build has been executed into these buffers (set by end_frame() after a build, cleared by reserve()).
+    bool built() const { return built_; }
+    uint64_t bytes() const;   // all persistent buffers
+
+    // Imports every buffer into `graph` under "lgh.*" names, in the state the last frame left it.
+    LghHandles import_into(graph::FrameGraph& graph);
+    // After the frame executed: keeps the buffers' final states for the next frame's imports; `rebuilt` marks
+    // the contents valid.
+    void end_frame(const graph::FrameGraph& graph, bool rebuilt);
+
+    // Host reads after a frame (waited for).
+    rt::Result<shared::LghHeader> read_header(vk::Context& ctx) const;
+    rt::Result<std::vector<shared::GridLight>> read_lights(vk::Context& ctx, const shared::LghHeader& h) const;
+    rt::Result<std::vector<shared::LghSums>> read_sums(vk::Context& ctx, const shared::LghHeader& h) const;   // float32
+    rt::Result<std::vector<shared::LghFixed>> read_fixed(vk::Context& ctx, const shared::LghHeader& h) const; // fixed64
+    rt::Result<std::vector<uint32_t>> read_keys(vk::Context& ctx, const shared::LghHeader& h) const;
+
+    // After a build: if it overflowed the vertex capacity, or used under 40 % of it, reallocates for what it
+    // needed (+10 %) and returns true: the contents are gone, rebuild. Returns false when the storage fits.
+    rt::Result<bool> fit(vk::Context& ctx, const shared::LghHeader& h);
+
+    const vk::Buffer& header() const { return header_; }
+    const vk::Buffer& bits() const { return bits_; }
+    const vk::Buffer& ranks() const { return ranks_; }
+    const vk::Buffer& keys() const { return keys_; }
+    const vk::Buffer& sums() const { return sums_; }
+    const vk::Buffer& lights() const { return lights_; }
+
+private:
+    LghCapacity capacity_;
+    vk::Buffer header_, bits_, ranks_, keys_, sums_, lights_;
+    graph::ResourceState states_[6];
+    graph::BufferHandle handles_[6];
+    bool built_ = false;
+};
+
+}  // namespace render::lgh

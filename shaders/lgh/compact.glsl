@@ -1,0 +1,34 @@
+// lgh-compact: MODE 0 flags the stored vertices that become grid lights (weight > 0 and some intensity);
+// after an exclusive scan of the flags, MODE 1 writes their GridLights, all levels into one instance buffer
+// in storage order (level by level, x fastest within a level).
+#include "lgh/sums.glsl"
+
+layout(local_size_x = 64) in;
+layout(push_constant, scalar) uniform Push {
+    uint64_t keys;
+    uint64_t sums;
+    uint64_t flags;      // MODE 0: flags; MODE 1: their exclusive scan (capacity + 1 entries)
+    uint64_t lights;
+    uint capacity;
+} pc;
+
+void main() {
+    uint i = linear_invocation_index();
+#if MODE == 0
+    if (i > pc.capacity) return;
+    uint flag = 0u;
+    if (i < hdr.vertices && lgh_emit_at(pc.sums, i)) flag = 1u;
+    UintRef(pc.flags).v[i] = flag;
+#else
+    if (i >= hdr.vertices) return;
+    UintRef prefix = UintRef(pc.flags);
+    uint slot = prefix.v[i];
+    if (prefix.v[i + 1u] == slot) return;
+    uint l = 1u;
+    while (l < hdr.levels && i >= hdr.level[l - 1u].first + hdr.level[l - 1u].count) ++l;
+    LghLevel lv = hdr.level[l - 1u];
+    uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[i]);
+    LghSums s = lgh_acc_to_sums(lgh_load(pc.sums, i));
+    LightRef(pc.lights).v[slot] = lgh_make_light(s, l, v, lv.spacing, hdr.origin, i);
+#endif
+}

@@ -1,0 +1,54 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// lgh-bounds, step 2: reduces the block partials of bounds.comp and writes the header (lgh_init_header: L from
+// the valid count, H, origin, spacings, bitmap layout, fixed-point exponents).
+#define LGH_HEADER_WRITE
+#include "lgh/common.glsl"
+
+layout(local_size_x = 256) in;
+layout(push_constant, scalar) uniform Push {
+    uint64_t count;
+    uint64_t partials;
+    uint capacity;
+    uint groups;          // partials written by bounds.comp
+    uint max_levels;      // what the storage was sized for
+    float min_root_size;
+    uint fixed_point;
+} pc;
+
+shared vec4 s_lo[32];
+shared vec4 s_hi[32];
+
+void main() {
+    Vec4Ref parts = Vec4Ref(pc.partials);
+    vec3 lo = vec3(3.4e38f), hi = vec3(-3.4e38f);
+    uint valid = 0u;
+    float fmax = 0.0f;
+    for (uint g = gl_LocalInvocationID.x; g < pc.groups; g += 256u) {
+        vec4 a = parts.v[2u * g], b = parts.v[2u * g + 1u];
+        lo = min(lo, a.xyz);
+        valid += floatBitsToUint(a.w);
+        hi = max(hi, b.xyz);
+        fmax = max(fmax, b.w);
+    }
+    lo = subgroupMin(lo);
+    hi = subgroupMax(hi);
+    fmax = subgroupMax(fmax);
+    valid = subgroupAdd(valid);
+    if (subgroupElect()) {
+        s_lo[gl_SubgroupID] = vec4(lo, uintBitsToFloat(valid));
+        s_hi[gl_SubgroupID] = vec4(hi, fmax);
+    }
+    barrier();
+    if (gl_LocalInvocationID.x == 0u) {
+        vec4 a = s_lo[0], b = s_hi[0];
+        uint cnt = floatBitsToUint(a.w);
+        for (uint s = 1u; s < gl_NumSubgroups; ++s) {
+            a.xyz = min(a.xyz, s_lo[s].xyz);
+            cnt += floatBitsToUint(s_lo[s].w);
+            b = max(b, s_hi[s]);
+        }
+        uint n = min(UintRef(pc.count).v[0], pc.capacity);
+        hdr = lgh_init_header(a.xyz, b.xyz, n, cnt, b.w, pc.max_levels, pc.min_root_size, pc.fixed_point);
+    }
+}

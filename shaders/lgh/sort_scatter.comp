@@ -1,0 +1,5 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#define INVERSE 0
+#include "lgh/common.glsl"
+#include "lgh/sort_scatter.glsl"
