@@ -37,6 +37,9 @@ struct FrameOutputs {
 // What the caller wants back beyond the final image.
 struct FrameRequest {
     std::vector<std::string> exports;   // stage names ("gbuffer.normal", "direct", "vpls", ...)
+    bool progress = false;              // progress bars for long CPU work (the path tracer)
+    bool stats = false;                 // also measure what costs extra to measure (the splat's overdraw)
+    std::string reference_cache;        // folder for converged path-traced references ("" = no cache)
     bool want(const std::string& name) const;
 };
 

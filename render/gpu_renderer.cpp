@@ -1,5 +1,7 @@
 #include "render/gpu_renderer.h"
 
+#include <algorithm>
+
 #include <cstring>
 #include <optional>
 
@@ -8,7 +10,10 @@
 #include "render/graph/vulkan_backend.h"
 #include "render/passes/direct.h"
 #include "render/passes/gbuffer.h"
+#include "render/passes/heightfield.h"
 #include "render/passes/ir.h"
+#include "render/passes/lgh_splat.h"
+#include "render/lgh/stats.h"
 #include "render/passes/vpl.h"
 #include "render/passes/pass_env.h"
 #include "render/passes/pipeline_cache.h"
@@ -71,6 +76,9 @@ struct GpuRenderer::Impl {
     bool bvh_ready = false;
     vk::Buffer counters;
     passes::VplStorage vpl_storage;
+    lgh::LghStorage lgh_storage;
+    lgh::LghParams lgh_params;          // of the hierarchy in lgh_storage
+    passes::HeightfieldCache terrain;   // height-field GI state across frames (issue H1)
 
     explicit Impl(vk::Context& c) : ctx(c), pipelines(c), backend(c), scene(c) {}
 
@@ -92,12 +100,34 @@ struct GpuRenderer::Impl {
         return {};
     }
 
+    // The LGH of this frame's VPLs: rebuilt when they were regenerated, the build settings changed or the
+    // storage holds none; otherwise imported as the last build left it.
+    rt::Result<lgh::LghHandles> lgh_for(graph::FrameGraph& g, passes::PassEnv& env, const passes::VplHandles& v,
+                                        const lgh::LghParams& params) {
+        const bool same_params = params.mode == lgh_params.mode && params.accumulation == lgh_params.accumulation &&
+                                 params.min_root_size == lgh_params.min_root_size && params.chunk == lgh_params.chunk;
+        if (!v.generated && lgh_storage.built() && same_params && lgh_storage.capacity().vpls >= v.capacity)
+            return lgh::import_lgh(g, lgh_storage);
+        if (!lgh_storage.header() || lgh_storage.capacity().vpls < v.capacity ||
+            lgh_storage.capacity().accumulation != params.accumulation)
+            GL_TRY(lgh_storage.reserve(ctx, lgh::estimate_capacity(v.capacity, params.accumulation)));
+        lgh::LghInput in;
+        in.vpls = v.vpls;
+        in.count = v.count;
+        in.capacity = v.capacity;
+        return lgh::add_lgh_build(g, env, in, lgh_storage, params);
+    }
+
+    bool count_overdraw = false;   // this frame counts the splat's fragments (FrameRequest::stats)
+
     // The frame's graph: which passes exist is decided from the snapshot.
     struct Frame {
         std::map<std::string, graph::ImageHandle> images;
         graph::BufferHandle counters;
         std::optional<passes::VplHandles> vpls;
         passes::VplInputs vpl_inputs;
+        std::optional<lgh::LghHandles> lgh;
+        lgh::LghParams lgh_params;
     };
     rt::Result<Frame> build(graph::FrameGraph& g, const FrameSnapshot& snap) {
         passes::PassEnv env{ctx, pipelines, snap, scene, &bvh, geometry.scene().width(), {}};
@@ -144,6 +174,31 @@ struct GpuRenderer::Impl {
                 f.images["indirect"] = indirect;
                 terms.push_back(indirect);
             }
+            if (gi == "lgh") {
+                if (snap.settings.boolean("lgh.shadows"))
+                    return rt::Error{"gi=lgh: shadowed LGH light (lgh.shadows=on) is not built yet; "
+                                     "use --set lgh.shadows=off for the unshadowed LGH, or gi=ir for shadowed VPLs"};
+                GL_TRY_ASSIGN(f.lgh_params, lgh::params_from_settings(snap.settings, snap.scene_radius));
+                GL_TRY_ASSIGN(f.lgh, lgh_for(g, env, *f.vpls, f.lgh_params));
+                passes::SplatOptions so = passes::splat_options(snap);
+                so.count = count_overdraw;
+                GL_TRY_ASSIGN(passes::SplatOutputs sp, passes::add_lgh_splat(g, env, gb, *f.lgh, *f.vpls, so));
+                f.images["indirect.unshadowed"] = sp.indirect;
+                f.images["indirect"] = sp.indirect;
+                if (sp.overdraw.valid()) f.images["lgh.overdraw"] = sp.overdraw;
+                terms.push_back(sp.indirect);
+            }
+        }
+        // Height-field GI on terrain pixels (sky + interreflection): only when the snapshot has terrain.
+        if (!snap.terrains.empty()) {
+            GL_TRY_ASSIGN(passes::HeightfieldOutputs hf, passes::add_heightfield(g, env, gb, terrain));
+            if (hf.gi.valid()) {
+                f.images["terrain.gi"] = hf.gi;
+                f.images["terrain.sky"] = hf.sky;
+                f.images["terrain.indirect"] = hf.indirect;
+                if (hf.key.valid()) f.images["terrain.key"] = hf.key;
+                terms.push_back(hf.gi);
+            }
         }
         GL_TRY_ASSIGN(graph::ImageHandle final_image, passes::add_compose(g, env, gb.emission, terms));
         f.images["final"] = final_image;
@@ -161,11 +216,21 @@ rt::Result<std::unique_ptr<GpuRenderer>> GpuRenderer::create(vk::Context& ctx) {
     return std::unique_ptr<GpuRenderer>(new GpuRenderer(std::make_unique<Impl>(ctx)));
 }
 
-rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const FrameRequest& request) {
-    Impl& m = *impl_;
+namespace {
+
+// One frame; `lgh_overflowed` is set when the LGH storage was too small (it has been refitted: render again).
+rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& snap, const FrameRequest& request,
+                                     bool& lgh_overflowed) {
+    lgh_overflowed = false;
     GL_TRY(m.update(snap));
     graph::FrameGraph g(static_cast<uint32_t>(snap.width), static_cast<uint32_t>(snap.height));
-    GL_TRY_ASSIGN(Impl::Frame f, m.build(g, snap));
+    m.count_overdraw = request.stats;
+    GL_TRY_ASSIGN(GpuRenderer::Impl::Frame f, m.build(g, snap));
+    const bool overdraw = f.images.count("lgh.overdraw") > 0;
+    if (overdraw) {
+        g.export_resource(f.images.at("lgh.overdraw"));
+        g.export_resource(f.images.at("gbuffer.position"));
+    }
     g.export_resource(f.images.at("final"));
     g.export_resource(f.counters);
     if (f.vpls) g.export_resource(f.vpls->count);
@@ -174,6 +239,7 @@ rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const Fr
             g.export_resource(f.vpls->vpls);
             continue;
         }
+        if (name == "lgh" && f.lgh) continue;   // read from the persistent storage after the frame
         auto it = f.images.find(name);
         if (it == f.images.end())
             return rt::Error{rt::str("stage output '", name, "' does not exist in this frame")};
@@ -194,7 +260,7 @@ rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const Fr
     };
     GL_TRY_ASSIGN(out.final, fetch(f.images.at("final")));
     for (const std::string& name : request.exports) {
-        if (name == "vpls") continue;
+        if (name == "vpls" || name == "lgh") continue;
         GL_TRY_ASSIGN(out.images[name], fetch(f.images.at(name)));
     }
     if (f.vpls) {
@@ -222,6 +288,48 @@ rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const Fr
             out.buffers["vpls"] = std::move(sb);
         }
     }
+    if (f.lgh) {
+        m.lgh_storage.end_frame(g, f.lgh->rebuilt);
+        GL_TRY_ASSIGN(const shared::LghHeader hdr, m.lgh_storage.read_header(m.ctx));
+        const uint64_t bytes = m.lgh_storage.bytes();
+        if (f.lgh->rebuilt) {
+            m.lgh_params = f.lgh_params;
+            GL_TRY_ASSIGN(const bool refit, m.lgh_storage.fit(m.ctx, hdr));
+            lgh_overflowed = refit && hdr.overflow;
+        } else {
+            out.imported.push_back("lgh");
+        }
+        // The build's own passes (not the splat's) give the build time.
+        const std::vector<std::string> names = lgh::lgh_pass_names(f.lgh_params.mode, hdr.levels);
+        std::vector<graph::PassTiming> build_timings;
+        for (const graph::PassTiming& t : ex.timings)
+            if (std::find(names.begin(), names.end(), t.name) != names.end()) build_timings.push_back(t);
+        lgh::lgh_stats(hdr, build_timings, f.lgh->rebuilt, bytes).add_counters(out.counters);
+        if (request.want("lgh") && !lgh_overflowed) {
+            GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, m.lgh_storage.read_lights(m.ctx, hdr));
+            StageBuffer lb;
+            lb.count = lights.size();
+            lb.bytes.resize(lights.size() * sizeof(shared::GridLight));
+            if (!lights.empty()) std::memcpy(lb.bytes.data(), lights.data(), lb.bytes.size());
+            out.buffers["lgh.lights"] = std::move(lb);
+            StageBuffer hb;
+            hb.count = 1;
+            hb.bytes.resize(sizeof(hdr));
+            std::memcpy(hb.bytes.data(), &hdr, sizeof(hdr));
+            out.buffers["lgh.header"] = std::move(hb);
+        }
+    }
+    if (overdraw) {
+        GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at("lgh.overdraw")));
+        GL_TRY_ASSIGN(const rt::Image position, fetch(f.images.at("gbuffer.position")));
+        const passes::OverdrawStats st = passes::overdraw_stats(counts, position);
+        out.counters["lgh.overdraw.mean"] = st.mean_blended;
+        out.counters["lgh.overdraw.p95"] = st.p95_blended;
+        out.counters["lgh.overdraw.max"] = st.max_blended;
+        out.counters["lgh.rasterised.mean"] = st.mean_rasterised;
+        out.counters["lgh.rasterised.p95"] = st.p95_rasterised;
+        out.counters["lgh.rasterised.max"] = st.max_rasterised;
+    }
     GpuCounters c{};
     GL_TRY(vk::download(m.ctx, m.counters, &c, sizeof(c)));
     out.counters["rays.bound_hits"] = c.direct_bound_hits;
@@ -229,10 +337,23 @@ rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const Fr
     return out;
 }
 
+}  // namespace
+
+rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const FrameRequest& request) {
+    bool overflowed = false;
+    GL_TRY_ASSIGN(FrameOutputs out, render_once(*impl_, snap, request, overflowed));
+    if (!overflowed) return out;
+    // The hierarchy needed more vertices than the storage's first guess: it was refitted, build it again.
+    GL_TRY_ASSIGN(out, render_once(*impl_, snap, request, overflowed));
+    if (overflowed) return rt::Error{"lgh: the hierarchy still overflowed its storage after refitting it"};
+    return out;
+}
+
 rt::Result<std::string> GpuRenderer::plan(const FrameSnapshot& snap) {
     Impl& m = *impl_;
     GL_TRY(m.update(snap));
     graph::FrameGraph g(static_cast<uint32_t>(snap.width), static_cast<uint32_t>(snap.height));
+    m.count_overdraw = false;
     GL_TRY_ASSIGN(Impl::Frame f, m.build(g, snap));
     g.export_resource(f.images.at("final"));
     GL_TRY(g.compile());

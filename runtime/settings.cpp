@@ -37,7 +37,8 @@ const SettingSpec k_table[] = {
     {"interleave", T::integer, "1", 1, 8, "", "n for n x n interleaved sampling (1 = off)"},
     {"temporal", T::choice, "auto", 0, 0, "auto|on|off",
      "temporal filtering (auto: off for single frames, on for --frames N > 1 and in the editor)"},
-    {"spp", T::integer, "64", 1, 1 << 20, "", "samples per pixel of the CPU path tracer"},
+    {"spp", T::integer, "64", 1, 1 << 20, "", "samples per pixel of the CPU path tracer (gi=pathtrace)"},
+    {"pt.max_depth", T::integer, "64", 1, 1024, "", "most bounces of a path-tracer path (Russian roulette ends most earlier)"},
     {"seed", T::integer, "0", 0, 4294967295.0, "", "base seed of every random number (counter-based hash)"},
     {"exposure", T::real, "0", -32, 32, "", "exposure in stops applied before tone mapping"},
 };

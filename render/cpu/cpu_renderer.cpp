@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/cpu/cpu_lgh_splat.h"
+#include "render/cpu/heightfield_cpu.h"
+#include "render/cpu/lgh_build.h"
+#include "render/cpu/path_tracer.h"
 #include "render/cpu/ray_scene.h"
 
 namespace render::cpu {
@@ -49,6 +53,15 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
         StageClock c(out, "scene-update");
         GL_TRY(update_scene(snap));
     }
+    if (snap.gi() == "pathtrace") {
+        StageClock c(out, "pathtrace");
+        PathTraceOptions opt = path_trace_options(snap);
+        opt.progress = request.progress;
+        GL_TRY_ASSIGN(out.final, path_trace_cached(snap, *rays_, opt, request.reference_cache));
+        if (request.want("final")) out.images["final"] = out.final;
+        out.counters["spp"] = opt.spp;
+        return out;
+    }
     GBufferImages own;
     const GBufferImages* g = inputs.gbuffer;
     if (!g) {
@@ -65,7 +78,6 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
 
     // VPLs and the indirect light, as on the GPU path.
     const std::string gi = snap.gi();
-    if (gi == "pathtrace") return rt::Error{"gi=pathtrace is not available yet"};
     rt::Image indirect;
     const std::vector<shared::Vpl>* vpls = inputs.vpls;
     if ((gi == "ir" || gi == "lgh" || inputs.vpls) && !snap.emitters.empty()) {
@@ -99,8 +111,44 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             indirect = cpu_ir(snap, *g, *vpls, rays_.get(), snap.settings.boolean("lgh.shadows"));
             terms.push_back(&indirect);
         }
+        if (gi == "lgh") {
+            if (snap.settings.boolean("lgh.shadows"))
+                return rt::Error{"gi=lgh: shadowed LGH light (lgh.shadows=on) is not built yet; "
+                                 "use --set lgh.shadows=off for the unshadowed LGH, or gi=ir for shadowed VPLs"};
+            shared::LghHeader header{};
+            std::vector<shared::GridLight> own;
+            const std::vector<shared::GridLight>* lights = inputs.lgh_lights;
+            if (inputs.lgh_header && lights) {
+                header = *inputs.lgh_header;
+            } else {
+                StageClock c(out, "lgh-build");
+                GL_TRY_ASSIGN(const lgh::LghParams lp, lgh::params_from_settings(snap.settings, snap.scene_radius));
+                CpuLghOptions o;
+                o.accumulation = lp.accumulation;
+                o.min_root_size = lp.min_root_size;
+                o.chunk = lp.chunk;
+                GL_TRY_ASSIGN(CpuLgh built, build_lgh_cpu(*vpls, o));
+                header = built.header;
+                own = std::move(built.lights);
+                lights = &own;
+            }
+            out.counters["lgh.levels"] = header.levels;
+            out.counters["lgh.lights"] = double(lights->size());
+            StageClock c(out, "lgh-splat");
+            const float eps = float(snap.settings.real("lgh.epsilon")) * snap.scene_radius;
+            const shared::SplatParams sp = splat_params(header, float(snap.settings.real("lgh.alpha")),
+                                                        uint32_t(snap.settings.integer("lgh.min_level")), eps);
+            indirect = cpu_lgh_splat(*g, *lights, *vpls, sp);
+            terms.push_back(&indirect);
+        }
     }
 
+    HeightfieldCpu terrain;  // height-field GI on terrain pixels (issue H1); zero images without terrain
+    if (!snap.terrains.empty()) {
+        StageClock c(out, "heightfield");
+        terrain = cpu_heightfield(snap, *g);
+        terms.push_back(&terrain.gi);
+    }
     {
         StageClock c(out, "compose");
         out.final = rt::Image(snap.width, snap.height);
@@ -125,6 +173,13 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
     keep("gbuffer.motion", g->motion);
     keep("direct", direct);
     if (!indirect.rgba.empty()) keep("indirect", indirect);
+    if (gi == "lgh" && !indirect.rgba.empty()) keep("indirect.unshadowed", indirect);
+    if (!snap.terrains.empty()) {
+        keep("terrain.gi", terrain.gi);
+        keep("terrain.sky", terrain.sky);
+        keep("terrain.indirect", terrain.indirect);
+        if (!terrain.key.rgba.empty()) keep("terrain.key", terrain.key);
+    }
     keep("final", out.final);
     out.counters["triangles.dropped"] = geometry_.degenerate_dropped();
     return out;

@@ -10,6 +10,7 @@
 #include "render/snapshot/frame_snapshot.h"
 #include "render/vpl_plan.h"
 #include "runtime/error.h"
+#include "shared/lgh.h"
 
 namespace render::cpu {
 
@@ -25,6 +26,9 @@ struct GBufferImages {
 struct StageInputs {
     const GBufferImages* gbuffer = nullptr;
     const std::vector<shared::Vpl>* vpls = nullptr;   // e.g. the GPU's "vpls"
+    // The GPU's hierarchy ("lgh.header", "lgh.lights"): the splat mirror then sums the very same grid lights.
+    const shared::LghHeader* lgh_header = nullptr;
+    const std::vector<shared::GridLight>* lgh_lights = nullptr;
 };
 
 class CpuRenderer {

@@ -205,6 +205,9 @@ rt::Result<FrameSnapshot> Extractor::extract(const rt::Scene& scene, const Extra
     // An emitter's VPLs change when its light does.
     if (lights && !s.emitters.empty()) emitters = true;
 
+    // --- terrains and the environment light (height-field GI: extract_terrain.cpp)
+    GL_TRY(extract_terrain(scene, since, first_, s));
+
     s.scene_radius = std::max(s.scene_bounds.radius(), 1e-3f);
     s.ray_epsilon = 1e-4f * s.scene_radius;
 

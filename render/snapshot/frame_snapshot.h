@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "ecs/entity.h"
+#include "render/snapshot/terrain_snapshot.h"
 #include "runtime/scene/scene.h"
 #include "runtime/settings.h"
 #include "shared/camera.h"
@@ -66,6 +67,10 @@ struct FrameSnapshot {
     Bounds scene_bounds;           // world bounds of all instances
     float scene_radius = 1.0f;     // bounding-sphere radius (never below a small minimum)
     float ray_epsilon = 1e-4f;     // shadow-ray origin offset, a fraction of the scene radius
+
+    // Height-field terrains and the environment light (terrain_snapshot.h; extract_terrain.cpp, issue H1).
+    std::vector<TerrainSnapshot> terrains;
+    EnvironmentSnapshot environment;
 
     ChangeFlags changed;
     uint64_t geometry_version = 0;  // bumps whenever `changed.geometry`

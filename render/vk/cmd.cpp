@@ -141,6 +141,11 @@ void Cmd::draw(uint32_t vertices, uint32_t instances, uint32_t first_vertex, uin
     vkCmdDraw(cmd_, vertices, instances, first_vertex, first_instance);
 }
 
+void Cmd::draw_indirect(VkBuffer args, VkDeviceSize offset, uint32_t count, uint32_t stride) {
+    if (count == 0) return;
+    vkCmdDrawIndirect(cmd_, args, offset, count, stride);
+}
+
 void Cmd::memory_barrier(VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
                          VkAccessFlags2 dst_access) {
     VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};

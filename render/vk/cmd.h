@@ -63,6 +63,8 @@ public:
     void end_rendering();
     void set_viewport_scissor(int32_t x, int32_t y, uint32_t w, uint32_t h);
     void draw(uint32_t vertices, uint32_t instances = 1, uint32_t first_vertex = 0, uint32_t first_instance = 0);
+    // `count` VkDrawIndirectCommand records at `offset` of `args`, `stride` bytes apart.
+    void draw_indirect(VkBuffer args, VkDeviceSize offset, uint32_t count = 1, uint32_t stride = 16);
 
     // A global memory barrier.
     void memory_barrier(VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "render/cpu/path_tracer.h"
 #include "runtime/cli/args.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/frame_loop.h"
@@ -87,6 +88,9 @@ int cmd_render(int argc, char** argv) {
     if (!loop) return ErrorExit::report("render", loop.error().message.c_str(), loop.error().exit_code);
     render::FrameRequest request;
     request.exports = args->all("export");
+    request.progress = true;
+    request.stats = args->has("stats");
+    request.reference_cache = render::cpu::default_cache_dir();
     if (opt.backend == Backend::gpu) request.exports.push_back("final.ldr");
     const float exposure = static_cast<float>((*loop)->scene().settings.real("exposure"));
 

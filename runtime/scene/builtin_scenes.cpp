@@ -14,43 +14,14 @@
 #include "runtime/scene/loader_transform.h"
 #include "runtime/scene/mesh_builder.h"
 #include "runtime/scene/spectrum.h"
+#include "runtime/scene/scene_build.h"
+#include "runtime/scene/terrain_scene.h"
 
 namespace rt {
 namespace {
 
 glm::quat look_rotation(glm::vec3 forward, glm::vec3 up = {0, 1, 0}) {
     return loader::look_rotation(glm::dvec3(forward), glm::dvec3(up));
-}
-
-ecs::Entity add_mesh_entity(Scene& s, MeshData mesh, glm::vec3 albedo, glm::vec3 emission = glm::vec3(0.0f)) {
-    ecs::Entity e = s.registry.create();
-    const std::string name = mesh.name;
-    const uint32_t handle = s.assets.add_mesh(std::move(mesh));
-    s.registry.emplace<ecs::Transform>(e);
-    s.registry.emplace<ecs::Mesh>(e, ecs::Mesh{handle});
-    ecs::Material m;
-    m.albedo = albedo;
-    m.emission = emission;
-    m.material_id = static_cast<uint32_t>(s.registry.storage<ecs::Material>().size());
-    s.registry.emplace<ecs::Material>(e, m);
-    s.registry.emplace<Name>(e, Name{name});
-    return e;
-}
-
-ecs::Entity add_camera(Scene& s, glm::vec3 position, glm::vec3 target, float fov_y, float z_near, float z_far) {
-    ecs::Entity e = s.registry.create();
-    ecs::Transform t;
-    t.position = position;
-    t.rotation = look_rotation(target - position);
-    s.registry.emplace<ecs::Transform>(e, t);
-    ecs::Camera c;
-    c.fov_y = fov_y;
-    c.z_near = z_near;
-    c.z_far = z_far;
-    s.registry.emplace<ecs::Camera>(e, c);
-    s.registry.emplace<Name>(e, Name{"camera"});
-    s.camera = e;
-    return e;
 }
 
 // The Cornell box as measured (https://www.graphics.cornell.edu/online/box/data.html), millimetres -> metres.
@@ -155,13 +126,16 @@ Scene make_sphere_on_plane() {
 
 }  // namespace
 
-std::vector<std::string> builtin_scene_names() { return {"cornell", "furnace", "sphere-on-plane", "arena"}; }
+std::vector<std::string> builtin_scene_names() {
+    return {"cornell", "furnace", "sphere-on-plane", "arena", "terrain"};
+}
 
 Result<Scene> make_builtin_scene(std::string_view name) {
     if (name == "cornell") return make_cornell();
     if (name == "furnace") return make_furnace();
     if (name == "sphere-on-plane") return make_sphere_on_plane();
     if (name == "arena") return make_arena(ArenaOptions{});
+    if (name == "terrain") return make_terrain_scene(TerrainSceneOptions{});
     std::string names;
     for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
     return Error{str("unknown built-in scene '", name, "' (built-in scenes: ", names, ")")};

@@ -28,16 +28,22 @@ struct GpuEmitter {
     uint pad0, pad1;
 };
 
-// The unshadowed radiance at x (unit normal n, albedo) from a VPL, with the G-term bound eps2 = ε².
-GRID_FN vec3 vpl_contribution(Vpl v, vec3 x, vec3 n, vec3 albedo, float eps2) {
-    vec3 to_vpl = v.position - x;
+// The unshadowed radiance at x (unit normal n, albedo) from a diffuse emitter at y with normal n_y and flux
+// phi, with the G-term bound eps2 = ε². n_y is unit for a VPL; a grid light's averaged normal may be shorter
+// (its length is the coherence of the normals it stands for) and scales its emission.
+GRID_FN vec3 vpl_radiance(vec3 y, vec3 n_y, vec3 phi, vec3 x, vec3 n, vec3 albedo, float eps2) {
+    vec3 to_vpl = y - x;
     float d2 = dot(to_vpl, to_vpl);
     float d = sqrt(d2);
     if (d <= 0.0f) return vec3(0.0f);
     vec3 w = to_vpl / d;
     float cos_x = max(dot(n, w), 0.0f);
-    float cos_y = max(-dot(v.normal, w), 0.0f);
-    return v.flux * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
+    float cos_y = max(-dot(n_y, w), 0.0f);
+    return phi * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
+}
+
+GRID_FN vec3 vpl_contribution(Vpl v, vec3 x, vec3 n, vec3 albedo, float eps2) {
+    return vpl_radiance(v.position, v.normal, v.flux, x, n, albedo, eps2);
 }
 
 GRID_SHARED_END

@@ -30,6 +30,7 @@ rt::Status bench_vpl(const cli::BenchArgs& args, cli::BenchReport& report) {
             req.width = req.height = 8;
             req.overrides = args.settings;
             GL_TRY(req.overrides.set("gi", "lgh"));
+            GL_TRY(req.overrides.set("lgh.shadows", "off"));
             GL_TRY(req.overrides.set("vpl.count", std::to_string(static_cast<long long>(std::ceil(target / 0.62)))));
             GL_TRY(req.overrides.set("seed", std::to_string(seed++)));
             GL_TRY_ASSIGN(render::FrameSnapshot snap, ex.extract(scene, req));

@@ -1,0 +1,159 @@
+#include "render/passes/lgh_splat.h"
+
+#include <algorithm>
+
+#include "render/vk/cmd.h"
+#include "shared/lgh_splat.h"
+
+namespace render::passes {
+
+SplatOptions splat_options(const FrameSnapshot& snap) {
+    SplatOptions o;
+    o.alpha = static_cast<float>(snap.settings.real("lgh.alpha"));
+    o.min_level = static_cast<uint32_t>(snap.settings.integer("lgh.min_level"));
+    o.eps = static_cast<float>(snap.settings.real("lgh.epsilon")) * snap.scene_radius;
+    return o;
+}
+
+rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
+                                       const lgh::LghHandles& lgh, const VplHandles& vpls,
+                                       const SplatOptions& options) {
+    GL_TRY_ASSIGN(const vk::Pipeline* args_pipe, env.pipelines.compute("splat/args.comp"));
+    const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
+    auto graphics = [&](bool raw_vpls) -> rt::Result<const vk::Pipeline*> {
+        vk::GraphicsPipelineDesc d;
+        d.vertex = "splat/splat.vert";
+        d.fragment = options.count ? "splat/splat_count.frag" : "splat/splat.frag";
+        d.spec.set(0, raw_vpls ? 1u : 0u);
+        d.color_targets = {{f32x4, vk::BlendMode::additive}};
+        if (options.count) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+        // Read-only G-buffer depth: a quad at its sphere's near depth passes where the receiver is not in front.
+        d.depth_format = VK_FORMAT_D32_SFLOAT;
+        d.depth_test = true;
+        d.depth_write = false;
+        d.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+        d.depth_clamp = true;
+        d.name = raw_vpls ? "lgh-splat:vpls" : "lgh-splat";
+        return env.pipelines.graphics(rt::str(d.name, options.count ? ":count" : ""), d);
+    };
+    GL_TRY_ASSIGN(const vk::Pipeline* light_pipe, graphics(false));
+    const vk::Pipeline* vpl_pipe = nullptr;
+    if (options.min_level == 0) {
+        GL_TRY_ASSIGN(vpl_pipe, graphics(true));
+    }
+
+    // Draw arguments from the header and the VPL count, on the GPU.
+    struct ArgsData {
+        BufferHandle header, count, args;
+    };
+    const uint32_t vpl_capacity = vpls.capacity;
+    const ArgsData& a = g.add_pass<ArgsData>(
+        "lgh-splat-args",
+        [&](graph::Builder& b, ArgsData& d) {
+            d.header = b.read(lgh.header, Access::storage_read_compute);
+            d.count = b.read(vpls.count, Access::storage_read_compute);
+            d.args = b.write(b.create_buffer("lgh.splat.args", {32}), Access::storage_write_compute);
+        },
+        [args_pipe, min_level = options.min_level, vpl_capacity](graph::PassContext& pc, const ArgsData& d) {
+            vk::Cmd& cmd = pc.cmd();
+            cmd.bind(*args_pipe);
+            cmd.bindings(vk::Bindings()
+                             .buffer(0, pc.buffer(d.header))
+                             .buffer(1, pc.buffer(d.count))
+                             .buffer(2, pc.buffer(d.args)));
+            struct { uint32_t min_level, vpl_capacity; } push{min_level, vpl_capacity};
+            cmd.push(push);
+            cmd.dispatch(1);
+        });
+
+    struct SplatData {
+        ImageHandle position, normal, albedo, depth, out, overdraw;
+        BufferHandle frame, header, lights, vpls, args;
+    };
+    const SceneHandles sh = env.h;
+    const bool count = options.count;
+    const SplatData& s = g.add_pass<SplatData>(
+        "lgh-splat",
+        [&](graph::Builder& b, SplatData& d) {
+            d.position = b.read(gb.position, Access::storage_read_fragment);
+            d.normal = b.read(gb.normal, Access::storage_read_fragment);
+            d.albedo = b.read(gb.albedo, Access::storage_read_fragment);
+            d.depth = b.read(gb.depth, Access::depth_read);
+            d.out = b.write(b.create_image("indirect.unshadowed", {f32x4}), Access::color_blend);
+            if (count) d.overdraw = b.write(b.create_image("lgh.overdraw", {f32x4}), Access::color_blend);
+            d.frame = b.read(sh.frame, Access::storage_read_vertex);
+            d.header = b.read(lgh.header, Access::storage_read_vertex);
+            d.lights = b.read(lgh.lights, Access::storage_read_vertex);
+            d.lights = b.read(d.lights, Access::storage_read_fragment);
+            d.vpls = b.read(vpls.vpls, Access::storage_read_vertex);
+            d.vpls = b.read(d.vpls, Access::storage_read_fragment);
+            d.args = b.read(a.args, Access::indirect);
+        },
+        [light_pipe, vpl_pipe, count, options](graph::PassContext& pc, const SplatData& d) {
+            vk::Cmd& cmd = pc.cmd();
+            const VkExtent2D ext = pc.output_size();
+            VkClearValue zero{};
+            VkRenderingAttachmentInfo colors[2] = {pc.attachment(d.out, VK_ATTACHMENT_LOAD_OP_CLEAR, zero), {}};
+            if (count) colors[1] = pc.attachment(d.overdraw, VK_ATTACHMENT_LOAD_OP_CLEAR, zero);
+            VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            ri.renderArea = {{0, 0}, ext};
+            ri.layerCount = 1;
+            ri.colorAttachmentCount = count ? 2 : 1;
+            ri.pColorAttachments = colors;
+            VkRenderingAttachmentInfo depth = pc.attachment(d.depth, VK_ATTACHMENT_LOAD_OP_LOAD);
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;   // read-only: nothing to store
+            ri.pDepthAttachment = &depth;
+            cmd.begin_rendering(ri);
+            struct Push { float alpha, eps2; uint32_t min_level, pad; } push{options.alpha, options.eps * options.eps,
+                                                                               options.min_level, 0};
+            auto draw = [&](const vk::Pipeline& p, VkDeviceSize offset) {
+                cmd.bind(p);
+                cmd.set_viewport_scissor(0, 0, ext.width, ext.height);
+                cmd.bindings(vk::Bindings()
+                                 .buffer(0, pc.buffer(d.frame))
+                                 .buffer(1, pc.buffer(d.header))
+                                 .buffer(2, pc.buffer(d.lights))
+                                 .buffer(3, pc.buffer(d.vpls))
+                                 .storage_image(4, pc.view(d.position))
+                                 .storage_image(5, pc.view(d.normal))
+                                 .storage_image(6, pc.view(d.albedo)));
+                cmd.push(push);
+                cmd.draw_indirect(pc.buffer(d.args), offset);
+            };
+            draw(*light_pipe, 0);
+            if (vpl_pipe) draw(*vpl_pipe, 16);
+            cmd.end_rendering();
+        });
+    SplatOutputs out;
+    out.indirect = s.out;
+    out.overdraw = s.overdraw;
+    return out;
+}
+
+OverdrawStats overdraw_stats(const rt::Image& overdraw, const rt::Image& position) {
+    OverdrawStats st;
+    std::vector<float> blended, rasterised;
+    const size_t n = size_t(overdraw.width) * overdraw.height;
+    for (size_t i = 0; i < n && i * 4 + 3 < position.rgba.size(); ++i) {
+        if (!(position.rgba[i * 4 + 3] > 0.0f)) continue;
+        blended.push_back(overdraw.rgba[i * 4 + 0]);
+        rasterised.push_back(overdraw.rgba[i * 4 + 1]);
+    }
+    st.pixels = blended.size();
+    if (blended.empty()) return st;
+    auto summarise = [](std::vector<float>& v, double& mean, double& p95, double& mx) {
+        double sum = 0;
+        for (float x : v) sum += x;
+        mean = sum / double(v.size());
+        const size_t k = std::min(v.size() - 1, size_t(0.95 * double(v.size())));
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        p95 = v[k];
+        mx = *std::max_element(v.begin(), v.end());
+    };
+    summarise(blended, st.mean_blended, st.p95_blended, st.max_blended);
+    summarise(rasterised, st.mean_rasterised, st.p95_rasterised, st.max_rasterised);
+    return st;
+}
+
+}  // namespace render::passes

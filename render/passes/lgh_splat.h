@@ -1,0 +1,41 @@
+// The LGH splat (`lgh-splat`, DESIGN.md §7): every grid light drawn as a camera-facing quad bounding its support
+// sphere (the top level and lights around the eye as full-screen quads), each fragment adding the light's
+// blended, unshadowed contribution at the pixel's G-buffer receiver into an additive RGBA32F target. The draw
+// counts come from the LGH header on the GPU (one indirect draw; a second one for the raw VPLs when
+// lgh.min_level = 0).
+#pragma once
+#include "render/lgh/build.h"
+#include "render/passes/gbuffer.h"
+#include "render/passes/pass_env.h"
+#include "render/passes/vpl.h"
+#include "runtime/image.h"
+
+namespace render::passes {
+
+struct SplatOptions {
+    float alpha = 1.0f;        // lgh.alpha
+    uint32_t min_level = 1;    // lgh.min_level
+    float eps = 0.0f;          // G-term bound ε (world units): lgh.epsilon x scene radius
+    bool count = false;        // also count blended and rasterised fragments per pixel ("lgh.overdraw")
+};
+
+SplatOptions splat_options(const FrameSnapshot& snap);
+
+struct SplatOutputs {
+    ImageHandle indirect;   // "indirect.unshadowed" RGBA32F
+    ImageHandle overdraw;   // "lgh.overdraw" RGBA32F: x blended, y rasterised fragments per pixel, when counting
+};
+
+rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
+                                       const lgh::LghHandles& lgh, const VplHandles& vpls,
+                                       const SplatOptions& options);
+
+// Overdraw statistics over the pixels with geometry (w > 0 in `position`) of an "lgh.overdraw" image.
+struct OverdrawStats {
+    double mean_blended = 0, p95_blended = 0, max_blended = 0;
+    double mean_rasterised = 0, p95_rasterised = 0, max_rasterised = 0;
+    uint64_t pixels = 0;
+};
+OverdrawStats overdraw_stats(const rt::Image& overdraw, const rt::Image& position);
+
+}  // namespace render::passes

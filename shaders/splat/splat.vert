@@ -1,0 +1,55 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+// One camera-facing quad per light (instance): the screen rectangle bounding the projection of its support
+// sphere (radius 2 r_l), the whole screen for the top level or when the eye is inside the sphere, nothing when
+// it is off screen. The depth test drops receivers in front of the sphere; the fragment shader rejects the rest
+// of the receivers outside the support.
+#include "include/scene.glsl"
+#include "shared/lgh_splat.h"
+
+layout(constant_id = 0) const bool k_raw_vpls = false;   // instances are the raw VPLs (level 0)
+
+SCENE_FRAME(0)
+layout(set = 0, binding = 1, scalar) readonly buffer HeaderBuf { LghHeader hdr; };
+layout(set = 0, binding = 2, scalar) readonly buffer LightBuf { GridLight lights[]; };
+layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
+layout(push_constant) uniform Push { float alpha; float eps2; uint min_level; uint pad0; } pc;
+
+layout(location = 0) flat out uint v_light;
+layout(location = 1) flat out uint v_top;
+layout(location = 2) flat out float v_h1;
+
+void main() {
+    uint i = uint(gl_InstanceIndex);
+    SplatParams p;
+    p.alpha = pc.alpha;
+    p.h1 = hdr.level[0].spacing;
+    p.eps2 = pc.eps2;
+    p.min_level = pc.min_level;
+    p.top_level = hdr.levels;
+    vec3 centre;
+    uint level;
+    if (k_raw_vpls) {
+        centre = vpls[i].position;
+        level = 0u;
+    } else {
+        centre = lights[i].centre;
+        level = lights[i].level;
+    }
+    vec2 pad = 2.0 / vec2(frame.width, frame.height);
+    float support = lgh_splat_support(p, level);
+    vec4 rect = splat_rect(frame.camera.view_proj, centre, support, pad);
+    // Bounded quads stand at the sphere's near depth: the depth test (<= the G-buffer's) drops receivers in front
+    // of it. Full-screen quads stand at depth 0 and pass everywhere.
+    bool full = rect == vec4(-1.0, -1.0, 1.0, 1.0);
+    float z = full ? 0.0 : max(splat_near_depth(frame.camera.view_proj, centre, support), 0.0);
+    // Triangle-strip corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1); an empty rectangle collapses to a point.
+    uint c = uint(gl_VertexIndex);
+    vec2 xy = rect.x <= rect.z ? vec2((c & 1u) != 0u ? rect.z : rect.x, (c & 2u) != 0u ? rect.w : rect.y)
+                               : vec2(-2.0);
+    gl_Position = vec4(xy, z, 1.0);
+    v_light = i;
+    v_top = p.top_level;
+    v_h1 = p.h1;
+}
