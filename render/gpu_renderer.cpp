@@ -12,6 +12,7 @@
 #include "render/passes/gbuffer.h"
 #include "render/passes/heightfield.h"
 #include "render/passes/ir.h"
+#include "render/passes/lgh_shadow.h"
 #include "render/passes/lgh_splat.h"
 #include "render/lgh/stats.h"
 #include "render/passes/vpl.h"
@@ -128,6 +129,8 @@ struct GpuRenderer::Impl {
         passes::VplInputs vpl_inputs;
         std::optional<lgh::LghHandles> lgh;
         lgh::LghParams lgh_params;
+        std::optional<graph::BufferHandle> shadow_slots;   // "shadow.slots": uint64 per pixel and sub-sample
+        uint32_t shadow_samples = 0;
     };
     rt::Result<Frame> build(graph::FrameGraph& g, const FrameSnapshot& snap) {
         passes::PassEnv env{ctx, pipelines, snap, scene, &bvh, geometry.scene().width(), {}};
@@ -175,18 +178,26 @@ struct GpuRenderer::Impl {
                 terms.push_back(indirect);
             }
             if (gi == "lgh") {
-                if (snap.settings.boolean("lgh.shadows"))
-                    return rt::Error{"gi=lgh: shadowed LGH light (lgh.shadows=on) is not built yet; "
-                                     "use --set lgh.shadows=off for the unshadowed LGH, or gi=ir for shadowed VPLs"};
                 GL_TRY_ASSIGN(f.lgh_params, lgh::params_from_settings(snap.settings, snap.scene_radius));
                 GL_TRY_ASSIGN(f.lgh, lgh_for(g, env, *f.vpls, f.lgh_params));
                 passes::SplatOptions so = passes::splat_options(snap);
                 so.count = count_overdraw;
                 GL_TRY_ASSIGN(passes::SplatOutputs sp, passes::add_lgh_splat(g, env, gb, *f.lgh, *f.vpls, so));
                 f.images["indirect.unshadowed"] = sp.indirect;
-                f.images["indirect"] = sp.indirect;
                 if (sp.overdraw.valid()) f.images["lgh.overdraw"] = sp.overdraw;
-                terms.push_back(sp.indirect);
+                graph::ImageHandle indirect = sp.indirect;
+                if (so.shadow_samples > 0) {
+                    GL_TRY_ASSIGN(const passes::ShadowImages su,
+                                  passes::add_shadow_trace(g, env, gb, *f.lgh, sp, so, f.counters));
+                    f.images["shadow.s"] = su.s;
+                    for (size_t t = 0; t < sp.sums.size(); ++t) f.images[rt::str("shadow.sums.", t)] = sp.sums[t];
+                    f.shadow_slots = sp.slots;
+                    f.shadow_samples = so.shadow_samples;
+                    f.images["shadow.u"] = su.u;
+                    GL_TRY_ASSIGN(indirect, passes::add_shadow_denoise(g, env, gb, sp.indirect, su));
+                }
+                f.images["indirect"] = indirect;
+                terms.push_back(indirect);
             }
         }
         // Height-field GI on terrain pixels (sky + interreflection): only when the snapshot has terrain.
@@ -240,6 +251,10 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             continue;
         }
         if (name == "lgh" && f.lgh) continue;   // read from the persistent storage after the frame
+        if (name == "shadow.slots" && f.shadow_slots) {
+            g.export_resource(*f.shadow_slots);
+            continue;
+        }
         auto it = f.images.find(name);
         if (it == f.images.end())
             return rt::Error{rt::str("stage output '", name, "' does not exist in this frame")};
@@ -261,6 +276,13 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     GL_TRY_ASSIGN(out.final, fetch(f.images.at("final")));
     for (const std::string& name : request.exports) {
         if (name == "vpls" || name == "lgh") continue;
+        if (name == "shadow.slots") {
+            StageBuffer sb;
+            GL_TRY_ASSIGN(sb.bytes, m.backend.download(g, *f.shadow_slots));
+            sb.count = sb.bytes.size() / 8;
+            out.buffers[name] = std::move(sb);
+            continue;
+        }
         GL_TRY_ASSIGN(out.images[name], fetch(f.images.at(name)));
     }
     if (f.vpls) {

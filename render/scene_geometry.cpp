@@ -14,7 +14,7 @@ rt::Status SceneGeometry::update(const FrameSnapshot& snap) {
     std::vector<bool> used(snap.meshes.size(), false);
     for (const auto& inst : snap.instances) used[inst.mesh] = true;
     for (size_t i = 0; i < snap.meshes.size(); ++i) {
-        const rt::MeshData* m = snap.meshes[i].get();
+        const std::shared_ptr<const rt::MeshData>& m = snap.meshes[i];
         if (!used[i] || !m || built_[i] == m) continue;
         const bool same_topology = built_[i] && bvh_index_[i] != ~0u && built_[i]->triangles == m->triangles &&
                                    built_[i]->positions.size() == m->positions.size();
@@ -32,7 +32,7 @@ rt::Status SceneGeometry::update(const FrameSnapshot& snap) {
                 rt::log_warn("mesh '", m->name, "': ", stats.degenerate_dropped, " zero-area triangle(s) dropped");
             }
         }
-        built_[i] = m;
+        built_[i] = m;   // shares ownership
     }
     std::vector<bvh::Instance> instances;
     instances.reserve(snap.instances.size());

@@ -3,6 +3,7 @@
 // and the top level is rebuilt when instances move. Both the GPU path (uploads it) and the CPU mirror
 // (builds Embree over it) trace this one scene, so they see the same triangles.
 #pragma once
+#include <memory>
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +23,9 @@ public:
 
 private:
     bvh::Scene scene_;
-    std::vector<const rt::MeshData*> built_;    // snapshot mesh index -> the data its BVH was built from
+    // Snapshot mesh index -> the data its BVH was built from (held, so an animation that replaces a mesh cannot
+    // free it while it is compared against, nor have its address reused by the new one).
+    std::vector<std::shared_ptr<const rt::MeshData>> built_;
     std::vector<uint32_t> bvh_index_;           // snapshot mesh index -> bvh::Scene mesh index
     uint64_t geometry_version_ = ~0ull;
     uint32_t degenerate_dropped_ = 0;

@@ -3,7 +3,8 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <unordered_map>
+
+#include "render/cpu/lgh_light_index.h"
 
 namespace render::cpu {
 namespace {
@@ -12,44 +13,6 @@ namespace {
 struct SplatLight {
     glm::vec3 centre, normal, intensity;
     uint32_t level;
-};
-
-// The lights of one level bucketed in cubic cells of edge = the level's support: a receiver's lights with B > 0
-// lie in the 27 cells around its own.
-class LevelIndex {
-public:
-    LevelIndex(std::vector<SplatLight> lights, float support) : lights_(std::move(lights)), cell_(support) {
-        if (!(cell_ > 0.0f)) return;   // unbounded: every light
-        for (uint32_t i = 0; i < lights_.size(); ++i) cells_[key(cell_of(lights_[i].centre))].push_back(i);
-    }
-    template <class Fn>
-    void for_each_near(glm::vec3 x, Fn&& fn) const {
-        if (!(cell_ > 0.0f)) {
-            for (const SplatLight& l : lights_) fn(l);
-            return;
-        }
-        const glm::ivec3 c = cell_of(x);
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    auto it = cells_.find(key(c + glm::ivec3(dx, dy, dz)));
-                    if (it == cells_.end()) continue;
-                    for (uint32_t i : it->second) fn(lights_[i]);
-                }
-    }
-
-private:
-    glm::ivec3 cell_of(glm::vec3 p) const {
-        const glm::vec3 q = glm::floor(p / cell_);
-        return glm::ivec3(glm::clamp(q, glm::vec3(-1e6f), glm::vec3(1e6f)));
-    }
-    static uint64_t key(glm::ivec3 c) {
-        auto u = [](int v) { return uint64_t(uint32_t(v + (1 << 20)) & 0x1fffffu); };
-        return u(c.x) | (u(c.y) << 21) | (u(c.z) << 42);
-    }
-    std::vector<SplatLight> lights_;
-    float cell_;
-    std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
 };
 
 }  // namespace
@@ -77,9 +40,18 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
             by_level[l.level].push_back({l.centre, l.normal, l.intensity, l.level});
     if (params.min_level == 0)
         for (const shared::Vpl& v : vpls) by_level[0].push_back({v.position, v.normal, v.flux, 0u});
-    std::vector<LevelIndex> index;
-    for (uint32_t l = 0; l < by_level.size(); ++l)
-        index.emplace_back(std::move(by_level[l]), shared::lgh_splat_support(params, l));
+    std::vector<SplatLight> all;
+    std::vector<LghLightIndex> index;
+    for (uint32_t l = 0; l < by_level.size(); ++l) {
+        std::vector<glm::vec3> centres;
+        std::vector<uint32_t> ids;
+        for (const SplatLight& sl : by_level[l]) {
+            centres.push_back(sl.centre);
+            ids.push_back(uint32_t(all.size()));
+            all.push_back(sl);
+        }
+        index.emplace_back(std::move(centres), std::move(ids), shared::lgh_splat_support(params, l));
+    }
 
     tbb::parallel_for(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
@@ -90,8 +62,9 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
             const glm::vec3 a(g.albedo.rgba[i], g.albedo.rgba[i + 1], g.albedo.rgba[i + 2]);
             glm::vec3 sum(0.0f);
             uint32_t count = 0;
-            for (const LevelIndex& li : index)
-                li.for_each_near(p, [&](const SplatLight& l) {
+            for (const LghLightIndex& li : index)
+                li.for_each_near(p, [&](uint32_t id) {
+                    const SplatLight& l = all[id];
                     const glm::vec3 c = shared::lgh_splat_radiance(params, l.level, l.centre, l.normal, l.intensity, p, n, a);
                     sum += c;
                     count += c.x + c.y + c.z > 0.0f ? 1u : 0u;

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/cpu/cpu_lgh_shadow.h"
 #include "render/cpu/cpu_lgh_splat.h"
+#include "render/passes/lgh_shadow.h"
 #include "render/cpu/heightfield_cpu.h"
 #include "render/cpu/lgh_build.h"
 #include "render/cpu/path_tracer.h"
@@ -78,7 +80,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
 
     // VPLs and the indirect light, as on the GPU path.
     const std::string gi = snap.gi();
-    rt::Image indirect;
+    rt::Image indirect, unshadowed;
     const std::vector<shared::Vpl>* vpls = inputs.vpls;
     if ((gi == "ir" || gi == "lgh" || inputs.vpls) && !snap.emitters.empty()) {
         if (!vpls) {
@@ -112,9 +114,6 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             terms.push_back(&indirect);
         }
         if (gi == "lgh") {
-            if (snap.settings.boolean("lgh.shadows"))
-                return rt::Error{"gi=lgh: shadowed LGH light (lgh.shadows=on) is not built yet; "
-                                 "use --set lgh.shadows=off for the unshadowed LGH, or gi=ir for shadowed VPLs"};
             shared::LghHeader header{};
             std::vector<shared::GridLight> own;
             const std::vector<shared::GridLight>* lights = inputs.lgh_lights;
@@ -139,6 +138,18 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             const shared::SplatParams sp = splat_params(header, float(snap.settings.real("lgh.alpha")),
                                                         uint32_t(snap.settings.integer("lgh.min_level")), eps);
             indirect = cpu_lgh_splat(*g, *lights, *vpls, sp);
+            if (snap.settings.boolean("lgh.shadows")) {
+                unshadowed = indirect;
+                shared::ShadowParams shp{};
+                shp.samples = uint32_t(snap.settings.integer("shadow.samples"));
+                shp.min_level = uint32_t(snap.settings.integer("shadow.min_level"));
+                shp.jitter = float(snap.settings.real("shadow.jitter"));
+                shp.frame_seed = shared::shadow_frame_seed(snap.seed, uint32_t(snap.frame));
+                StageClock cs(out, "shadow");
+                const ShadowSelection sel = cpu_shadow_select(*g, *lights, sp, shp);
+                const ShadowTrace su = cpu_shadow_trace(*g, *lights, sel, sp, shp, *rays_, snap.ray_epsilon);
+                indirect = cpu_shadow_denoise(*g, unshadowed, su, passes::k_shadow_denoise_steps);
+            }
             terms.push_back(&indirect);
         }
     }
@@ -173,7 +184,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
     keep("gbuffer.motion", g->motion);
     keep("direct", direct);
     if (!indirect.rgba.empty()) keep("indirect", indirect);
-    if (gi == "lgh" && !indirect.rgba.empty()) keep("indirect.unshadowed", indirect);
+    if (gi == "lgh" && !indirect.rgba.empty()) keep("indirect.unshadowed", unshadowed.rgba.empty() ? indirect : unshadowed);
     if (!snap.terrains.empty()) {
         keep("terrain.gi", terrain.gi);
         keep("terrain.sky", terrain.sky);

@@ -186,6 +186,8 @@ public:
     // Validates, culls, orders, computes lifetimes, barriers and physical slots; errors name pass and resource.
     rt::Status compile();
     bool compiled() const { return compiled_; }
+    uint32_t output_width() const { return data_.width; }
+    uint32_t output_height() const { return data_.height; }
     const Plan& plan() const { return plan_; }
     // The state a resource is left in after execute ({} before a successful compile()).
     ResourceState final_state(BufferHandle h) const { return final_state(h.index); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/vk/cmd.h"
+#include "shared/lgh_shadow.h"
 #include "shared/lgh_splat.h"
 
 namespace render::passes {
@@ -12,21 +13,40 @@ SplatOptions splat_options(const FrameSnapshot& snap) {
     o.alpha = static_cast<float>(snap.settings.real("lgh.alpha"));
     o.min_level = static_cast<uint32_t>(snap.settings.integer("lgh.min_level"));
     o.eps = static_cast<float>(snap.settings.real("lgh.epsilon")) * snap.scene_radius;
+    if (snap.settings.boolean("lgh.shadows")) o.shadow_samples = static_cast<uint32_t>(snap.settings.integer("shadow.samples"));
+    o.shadow_min_level = static_cast<uint32_t>(snap.settings.integer("shadow.min_level"));
+    o.shadow_jitter = static_cast<float>(snap.settings.real("shadow.jitter"));
+    o.frame_seed = shared::shadow_frame_seed(snap.seed, static_cast<uint32_t>(snap.frame));
+    o.reverse_order = snap.settings.boolean("debug.reverse_splat");
     return o;
+}
+
+SplatPush splat_push(const SplatOptions& o, uint32_t width) {
+    return SplatPush{o.alpha, o.eps * o.eps, o.min_level, width, o.shadow_samples, o.shadow_min_level,
+                     o.shadow_jitter, o.frame_seed};
 }
 
 rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
                                        const lgh::LghHandles& lgh, const VplHandles& vpls,
                                        const SplatOptions& options) {
     GL_TRY_ASSIGN(const vk::Pipeline* args_pipe, env.pipelines.compute("splat/args.comp"));
+    if (options.shadow_samples > shared::k_shadow_max_samples)
+        return rt::Error{rt::str("shadow.samples: ", options.shadow_samples, " is over the most, ",
+                                 shared::k_shadow_max_samples)};
+    const uint32_t samples = options.shadow_samples;
+    const uint32_t sum_targets = (samples + 3) / 4;
     const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
     auto graphics = [&](bool raw_vpls) -> rt::Result<const vk::Pipeline*> {
         vk::GraphicsPipelineDesc d;
         d.vertex = "splat/splat.vert";
         d.fragment = options.count ? "splat/splat_count.frag" : "splat/splat.frag";
+        if (sum_targets > 0)
+            d.fragment = rt::str("splat/splat_select", sum_targets, options.count ? "_count" : "", ".frag");
         d.spec.set(0, raw_vpls ? 1u : 0u);
+        d.spec.set(1, options.reverse_order ? 1u : 0u);
         d.color_targets = {{f32x4, vk::BlendMode::additive}};
         if (options.count) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
+        for (uint32_t t = 0; t < sum_targets; ++t) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
         d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
         // Read-only G-buffer depth: a quad at its sphere's near depth passes where the receiver is not in front.
         d.depth_format = VK_FORMAT_D32_SFLOAT;
@@ -35,7 +55,8 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         d.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
         d.depth_clamp = true;
         d.name = raw_vpls ? "lgh-splat:vpls" : "lgh-splat";
-        return env.pipelines.graphics(rt::str(d.name, options.count ? ":count" : ""), d);
+        return env.pipelines.graphics(rt::str(d.name, options.count ? ":count" : "", ":select", sum_targets,
+                                              options.reverse_order ? ":reverse" : ""), d);
     };
     GL_TRY_ASSIGN(const vk::Pipeline* light_pipe, graphics(false));
     const vk::Pipeline* vpl_pipe = nullptr;
@@ -67,9 +88,26 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             cmd.dispatch(1);
         });
 
+    // The race's slots start at ~0 (no candidate).
+    struct ClearData {
+        BufferHandle slots;
+    };
+    BufferHandle slots;
+    if (samples > 0) {
+        const VkDeviceSize bytes = VkDeviceSize(g.output_width()) * g.output_height() * samples * 8;
+        const ClearData& c = g.add_pass<ClearData>(
+            "shadow-clear",
+            [&](graph::Builder& b, ClearData& d) {
+                d.slots = b.write(b.create_buffer("shadow.slots", {bytes}), Access::transfer_dst);
+            },
+            [](graph::PassContext& pc, const ClearData& d) { pc.cmd().fill_buffer(pc.buffer(d.slots), 0xffffffffu); });
+        slots = c.slots;
+    }
+
     struct SplatData {
         ImageHandle position, normal, albedo, depth, out, overdraw;
-        BufferHandle frame, header, lights, vpls, args;
+        ImageHandle sums[4];
+        BufferHandle frame, header, lights, vpls, args, slots;
     };
     const SceneHandles sh = env.h;
     const bool count = options.count;
@@ -82,6 +120,9 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.depth = b.read(gb.depth, Access::depth_read);
             d.out = b.write(b.create_image("indirect.unshadowed", {f32x4}), Access::color_blend);
             if (count) d.overdraw = b.write(b.create_image("lgh.overdraw", {f32x4}), Access::color_blend);
+            for (uint32_t t = 0; t < sum_targets; ++t)
+                d.sums[t] = b.write(b.create_image(rt::str("shadow.sums.", t), {f32x4}), Access::color_blend);
+            if (samples > 0) d.slots = b.write(slots, Access::storage_read_write_fragment);
             d.frame = b.read(sh.frame, Access::storage_read_vertex);
             d.header = b.read(lgh.header, Access::storage_read_vertex);
             d.lights = b.read(lgh.lights, Access::storage_read_vertex);
@@ -90,34 +131,37 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.vpls = b.read(d.vpls, Access::storage_read_fragment);
             d.args = b.read(a.args, Access::indirect);
         },
-        [light_pipe, vpl_pipe, count, options](graph::PassContext& pc, const SplatData& d) {
+        [light_pipe, vpl_pipe, count, options, sum_targets](graph::PassContext& pc, const SplatData& d) {
             vk::Cmd& cmd = pc.cmd();
             const VkExtent2D ext = pc.output_size();
             VkClearValue zero{};
-            VkRenderingAttachmentInfo colors[2] = {pc.attachment(d.out, VK_ATTACHMENT_LOAD_OP_CLEAR, zero), {}};
-            if (count) colors[1] = pc.attachment(d.overdraw, VK_ATTACHMENT_LOAD_OP_CLEAR, zero);
+            std::vector<VkRenderingAttachmentInfo> colors = {pc.attachment(d.out, VK_ATTACHMENT_LOAD_OP_CLEAR, zero)};
+            if (count) colors.push_back(pc.attachment(d.overdraw, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
+            for (uint32_t t = 0; t < sum_targets; ++t)
+                colors.push_back(pc.attachment(d.sums[t], VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
             VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
             ri.renderArea = {{0, 0}, ext};
             ri.layerCount = 1;
-            ri.colorAttachmentCount = count ? 2 : 1;
-            ri.pColorAttachments = colors;
+            ri.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+            ri.pColorAttachments = colors.data();
             VkRenderingAttachmentInfo depth = pc.attachment(d.depth, VK_ATTACHMENT_LOAD_OP_LOAD);
             depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;   // read-only: nothing to store
             ri.pDepthAttachment = &depth;
             cmd.begin_rendering(ri);
-            struct Push { float alpha, eps2; uint32_t min_level, pad; } push{options.alpha, options.eps * options.eps,
-                                                                               options.min_level, 0};
+            const SplatPush push = splat_push(options, ext.width);
             auto draw = [&](const vk::Pipeline& p, VkDeviceSize offset) {
                 cmd.bind(p);
                 cmd.set_viewport_scissor(0, 0, ext.width, ext.height);
-                cmd.bindings(vk::Bindings()
-                                 .buffer(0, pc.buffer(d.frame))
-                                 .buffer(1, pc.buffer(d.header))
-                                 .buffer(2, pc.buffer(d.lights))
-                                 .buffer(3, pc.buffer(d.vpls))
-                                 .storage_image(4, pc.view(d.position))
-                                 .storage_image(5, pc.view(d.normal))
-                                 .storage_image(6, pc.view(d.albedo)));
+                vk::Bindings bd;
+                bd.buffer(0, pc.buffer(d.frame))
+                    .buffer(1, pc.buffer(d.header))
+                    .buffer(2, pc.buffer(d.lights))
+                    .buffer(3, pc.buffer(d.vpls))
+                    .storage_image(4, pc.view(d.position))
+                    .storage_image(5, pc.view(d.normal))
+                    .storage_image(6, pc.view(d.albedo));
+                if (sum_targets > 0) bd.buffer(7, pc.buffer(d.slots));
+                cmd.bindings(bd);
                 cmd.push(push);
                 cmd.draw_indirect(pc.buffer(d.args), offset);
             };
@@ -128,6 +172,8 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     SplatOutputs out;
     out.indirect = s.out;
     out.overdraw = s.overdraw;
+    out.slots = s.slots;
+    for (uint32_t t = 0; t < sum_targets; ++t) out.sums.push_back(s.sums[t]);
     return out;
 }
 

@@ -17,13 +17,33 @@ struct SplatOptions {
     uint32_t min_level = 1;    // lgh.min_level
     float eps = 0.0f;          // G-term bound ε (world units): lgh.epsilon x scene radius
     bool count = false;        // also count blended and rasterised fragments per pixel ("lgh.overdraw")
+    // Shadow-sample selection (lgh.shadows): k sub-samples per pixel (0 = none), lights of level >= min level.
+    uint32_t shadow_samples = 0;
+    uint32_t shadow_min_level = 2;
+    float shadow_jitter = 0.5f;
+    uint32_t frame_seed = 0;
+    bool reverse_order = false;   // draw the lights in reverse order (tests: the selection is order-independent)
 };
+
+// The push constants of the splat and shadow-trace shaders.
+struct SplatPush {
+    float alpha, eps2;
+    uint32_t min_level, width;
+    uint32_t samples, shadow_min_level;
+    float jitter;
+    uint32_t frame_seed;
+};
+SplatPush splat_push(const SplatOptions& o, uint32_t width);
 
 SplatOptions splat_options(const FrameSnapshot& snap);
 
 struct SplatOutputs {
     ImageHandle indirect;   // "indirect.unshadowed" RGBA32F
     ImageHandle overdraw;   // "lgh.overdraw" RGBA32F: x blended, y rasterised fragments per pixel, when counting
+    // With shadow samples: "shadow.slots" uint64 per pixel and sub-sample (race key bits << 32 | light id,
+    // ~0 = no candidate) and "shadow.sums.<t>" RGBA32F, Σf of sub-samples 4t..4t+3.
+    BufferHandle slots;
+    std::vector<ImageHandle> sums;
 };
 
 rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,

@@ -18,7 +18,7 @@ namespace cli {
 namespace {
 
 const std::vector<OptionSpec> k_options = {
-    {"scene", "NAME|FILE", "built-in scene (cornell, furnace, sphere-on-plane, arena) or a .json/.gltf/.glb file (default cornell)"},
+    {"scene", "NAME|FILE", "built-in scene (cornell, furnace, sphere-on-plane, arena, terrain) or a .json/.gltf/.glb file (default cornell)"},
     {"out", "PREFIX", "output prefix (default out/<scene>): writes PREFIX.exr and PREFIX.png"},
     {"size", "WxH", "image size (default 512x512)"},
     {"backend", "gpu|cpu", "the GPU frame graph (Vulkan) or the CPU mirror (Embree) (default gpu)"},

@@ -1,5 +1,7 @@
 #include "runtime/cli/frame_loop.h"
 
+#include "runtime/scene/terrain.h"
+
 #include "render/cpu/cpu_renderer.h"
 #include "render/gpu_renderer.h"
 #include "render/vk/context.h"
@@ -16,6 +18,7 @@ rt::Result<std::unique_ptr<FrameLoop>> FrameLoop::create(const FrameLoopOptions&
     GL_TRY_ASSIGN(loop->scene_, rt::load_scene(options.scene));
     FrameLoop* self = loop.get();
     loop->schedule_.add(ecs::Phase::update, "animate", rt::animate);
+    loop->schedule_.add(ecs::Phase::update, "animate-terrain", rt::terrain_animation_system(loop->scene_));
     loop->schedule_.add(ecs::Phase::extract, "extract-snapshot", [self](ecs::Registry&, const ecs::FrameContext&) {
         self->extracted_ = self->extractor_.extract(self->scene_, self->request_);
     });

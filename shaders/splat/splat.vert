@@ -9,12 +9,16 @@
 #include "shared/lgh_splat.h"
 
 layout(constant_id = 0) const bool k_raw_vpls = false;   // instances are the raw VPLs (level 0)
+layout(constant_id = 1) const bool k_reverse = false;    // grid lights drawn last to first (order-independence tests)
 
 SCENE_FRAME(0)
 layout(set = 0, binding = 1, scalar) readonly buffer HeaderBuf { LghHeader hdr; };
 layout(set = 0, binding = 2, scalar) readonly buffer LightBuf { GridLight lights[]; };
 layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
-layout(push_constant) uniform Push { float alpha; float eps2; uint min_level; uint pad0; } pc;
+layout(push_constant) uniform Push {
+    float alpha; float eps2; uint min_level; uint width;
+    uint samples; uint shadow_min_level; float jitter; uint frame_seed;
+} pc;
 
 layout(location = 0) flat out uint v_light;
 layout(location = 1) flat out uint v_top;
@@ -22,6 +26,7 @@ layout(location = 2) flat out float v_h1;
 
 void main() {
     uint i = uint(gl_InstanceIndex);
+    if (k_reverse && !k_raw_vpls) i = hdr.lights - 1u - i;
     SplatParams p;
     p.alpha = pc.alpha;
     p.h1 = hdr.level[0].spacing;

@@ -231,9 +231,10 @@ rt::Status bench_lgh_build(const cli::BenchArgs& args, cli::BenchReport& report)
             report.figure("fits_1gib_10m" + sfx, std::max(res_bytes, fit_bytes) <= gib ? 1.0 : 0.0);
         }
         report.notes.push_back("10M: computed from lgh_storage_bytes + lgh_scratch_bytes (the VPL buffer itself, "
-                               "48 B a VPL, is L1's and not counted); a 10M build is not run by default (`--set "
-                               "vpl.count=10000000` runs one: minutes on lavapipe, mostly generating and uploading "
-                               "the VPLs and the per-VPL passes)");
+                               "48 B a VPL, is L1's and not counted); a 10M build is not run by default: `--set "
+                               "vpl.count=10000000` runs one (about 8 minutes here), and it currently stops at the "
+                               "build's heavy-cell consistency check (a run length wraps around: the level-1 runs are "
+                               "inconsistent at 10M; open bug)");
     }
     report.notes.push_back("deterministic option: lgh.deterministic=off by default (float raw sums, already "
                            "bit-identical from build to build because the gather uses no atomics and a fixed "

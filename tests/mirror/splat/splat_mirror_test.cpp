@@ -261,20 +261,4 @@ TEST_F(GpuTest, UnchangedVplsKeepTheLghAcrossFrames) {
     EXPECT_EQ(f0->images.at("indirect.unshadowed").rgba, f1->images.at("indirect.unshadowed").rgba);
 }
 
-// Shadowed LGH light is issue L4: until it exists gi=lgh with shadows on says so instead of drawing unshadowed
-// light silently.
-TEST_F(GpuTest, ShadowedLghIsAClearErrorUntilItExists) {
-    rt::Settings s = lgh_settings("1000", "1", "1");
-    ASSERT_TRUE(s.set("lgh.shadows", "on").ok());
-    test::RenderSetup setup;
-    setup.width = setup.height = 8;
-    setup.settings = s;
-    auto snap = test::snapshot_of(builtin("cornell"), setup);
-    ASSERT_TRUE(snap.ok());
-    auto gpu = render::GpuRenderer::create(ctx());
-    auto f = (*gpu)->render(*snap, {});
-    ASSERT_FALSE(f.ok());
-    EXPECT_NE(f.error().message.find("lgh.shadows"), std::string::npos);
-}
-
 }  // namespace
