@@ -1,6 +1,9 @@
 #include "render/gpu_renderer.h"
+#include "render/nonfinite_scan.h"
 
 #include <algorithm>
+#include <cmath>
+#include <set>
 
 #include <cstring>
 #include <optional>
@@ -11,6 +14,7 @@
 #include "render/passes/direct.h"
 #include "render/passes/gbuffer.h"
 #include "render/passes/heightfield.h"
+#include "render/passes/interleave.h"
 #include "render/passes/ir.h"
 #include "render/passes/lgh_shadow.h"
 #include "render/passes/lgh_splat.h"
@@ -182,19 +186,58 @@ struct GpuRenderer::Impl {
                 GL_TRY_ASSIGN(f.lgh, lgh_for(g, env, *f.vpls, f.lgh_params));
                 passes::SplatOptions so = passes::splat_options(snap);
                 so.count = count_overdraw;
-                GL_TRY_ASSIGN(passes::SplatOutputs sp, passes::add_lgh_splat(g, env, gb, *f.lgh, *f.vpls, so));
-                f.images["indirect.unshadowed"] = sp.indirect;
-                if (sp.overdraw.valid()) f.images["lgh.overdraw"] = sp.overdraw;
-                graph::ImageHandle indirect = sp.indirect;
+                // Interleaved sampling (n > 1): the splat and the shadow trace run on the de-interleaved G-buffer;
+                // their results are re-interleaved and filtered before the ratio denoise.
+                const shared::InterleaveLayout il = passes::interleave_layout(so, g.output_width(), g.output_height());
+                const bool tiled = il.n > 1;
+                passes::GBuffer tgb = gb;
+                if (tiled) {
+                    GL_TRY_ASSIGN(tgb, passes::add_deinterleave(g, env, gb, il));
+                    f.images["interleave.gbuffer.position"] = tgb.position;
+                    f.images["interleave.gbuffer.normal"] = tgb.normal;
+                    f.images["interleave.gbuffer.albedo"] = tgb.albedo;
+                    f.images["interleave.gbuffer.motion"] = tgb.motion;
+                }
+                GL_TRY_ASSIGN(passes::SplatOutputs sp, passes::add_lgh_splat(g, env, tgb, *f.lgh, *f.vpls, so));
+                if (sp.overdraw.valid() && !tiled) f.images["lgh.overdraw"] = sp.overdraw;
+                if (sp.overdraw.valid() && tiled) {   // counted per de-interleaved pixel: back in screen order
+                    GL_TRY_ASSIGN(const std::vector<graph::ImageHandle> od,
+                                  passes::add_reinterleave(g, env, il, {sp.overdraw}, {"lgh.overdraw"}));
+                    f.images["lgh.overdraw"] = od[0];
+                }
+                graph::ImageHandle unshadowed = sp.indirect;
+                std::optional<passes::ShadowImages> su;
                 if (so.shadow_samples > 0) {
-                    GL_TRY_ASSIGN(const passes::ShadowImages su,
-                                  passes::add_shadow_trace(g, env, gb, *f.lgh, sp, so, f.counters));
-                    f.images["shadow.s"] = su.s;
+                    GL_TRY_ASSIGN(su, passes::add_shadow_trace(g, env, tgb, *f.lgh, sp, so, f.counters));
                     for (size_t t = 0; t < sp.sums.size(); ++t) f.images[rt::str("shadow.sums.", t)] = sp.sums[t];
                     f.shadow_slots = sp.slots;
                     f.shadow_samples = so.shadow_samples;
-                    f.images["shadow.u"] = su.u;
-                    GL_TRY_ASSIGN(indirect, passes::add_shadow_denoise(g, env, gb, sp.indirect, su));
+                }
+                if (tiled) {
+                    f.images["interleave.tiles.splat"] = sp.indirect;
+                    std::vector<graph::ImageHandle> tiles = {sp.indirect};
+                    std::vector<std::string> merged = {"interleave.splat"}, filtered = {"indirect.unshadowed"};
+                    if (su) {
+                        f.images["interleave.tiles.s"] = su->s;
+                        f.images["interleave.tiles.u"] = su->u;
+                        tiles.insert(tiles.end(), {su->s, su->u});
+                        merged.insert(merged.end(), {"interleave.s", "interleave.u"});
+                        filtered.insert(filtered.end(), {"shadow.s", "shadow.u"});
+                    }
+                    GL_TRY_ASSIGN(const std::vector<graph::ImageHandle> m, passes::add_reinterleave(g, env, il, tiles, merged));
+                    for (size_t i = 0; i < m.size(); ++i) f.images[merged[i]] = m[i];
+                    GL_TRY_ASSIGN(const std::vector<graph::ImageHandle> fl,
+                                  passes::add_interleave_filter(g, env, gb, m, filtered,
+                                                                passes::interleave_filter_options(snap)));
+                    unshadowed = fl[0];
+                    if (su) su = passes::ShadowImages{fl[1], fl[2]};
+                }
+                f.images["indirect.unshadowed"] = unshadowed;
+                graph::ImageHandle indirect = unshadowed;
+                if (su) {
+                    f.images["shadow.s"] = su->s;
+                    f.images["shadow.u"] = su->u;
+                    GL_TRY_ASSIGN(indirect, passes::add_shadow_denoise(g, env, gb, unshadowed, *su));
                 }
                 f.images["indirect"] = indirect;
                 terms.push_back(indirect);
@@ -229,6 +272,28 @@ rt::Result<std::unique_ptr<GpuRenderer>> GpuRenderer::create(vk::Context& ctx) {
 
 namespace {
 
+// The stage outputs in the execution order of the passes that wrote them, scanned for non-finite values.
+template <class Fetch>
+rt::Status scan_non_finite(const graph::FrameGraph& g, const std::map<std::string, graph::ImageHandle>& images,
+                           Fetch&& fetch) {
+    std::map<uint32_t, std::pair<std::string, graph::ImageHandle>> by_resource;
+    for (const auto& [name, h] : images) by_resource.emplace(h.index, std::make_pair(name, h));
+    std::set<uint32_t> scanned;
+    std::vector<rt::Image> kept;
+    kept.reserve(by_resource.size());
+    std::vector<StageImage> stages;
+    for (const graph::PlanPass& p : g.plan().passes)
+        for (const graph::PlanUse& u : p.uses) {
+            auto it = by_resource.find(u.resource);
+            if (!u.write || it == by_resource.end() || !scanned.insert(u.resource).second) continue;
+            GL_TRY_ASSIGN(rt::Image im, fetch(it->second.second));
+            kept.push_back(std::move(im));
+            stages.push_back({it->second.first, rt::str("pass '", p.name, "'"), nullptr});
+        }
+    for (size_t i = 0; i < stages.size(); ++i) stages[i].image = &kept[i];
+    return first_non_finite(stages);
+}
+
 // One frame; `lgh_overflowed` is set when the LGH storage was too small (it has been refitted: render again).
 rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& snap, const FrameRequest& request,
                                      bool& lgh_overflowed) {
@@ -242,6 +307,10 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         g.export_resource(f.images.at("lgh.overdraw"));
         g.export_resource(f.images.at("gbuffer.position"));
     }
+    // debug.nonfinite: every stage output is kept and scanned after the frame.
+    const bool scan = snap.settings.boolean("debug.nonfinite");
+    if (scan)
+        for (const auto& [name, h] : f.images) g.export_resource(h);
     g.export_resource(f.images.at("final"));
     g.export_resource(f.counters);
     if (f.vpls) g.export_resource(f.vpls->count);
@@ -273,6 +342,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         const graph::PlanResource& r = g.plan().resources[h.index];
         return to_image(bytes, r.key.format, r.key.width, r.key.height);
     };
+    if (scan) GL_TRY(scan_non_finite(g, f.images, fetch));
     GL_TRY_ASSIGN(out.final, fetch(f.images.at("final")));
     for (const std::string& name : request.exports) {
         if (name == "vpls" || name == "lgh") continue;
@@ -314,6 +384,20 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         m.lgh_storage.end_frame(g, f.lgh->rebuilt);
         GL_TRY_ASSIGN(const shared::LghHeader hdr, m.lgh_storage.read_header(m.ctx));
         const uint64_t bytes = m.lgh_storage.bytes();
+        // Read before fit(): a refit reallocates the storage and its contents are gone.
+        if (request.want("lgh") && !hdr.overflow) {
+            GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, m.lgh_storage.read_lights(m.ctx, hdr));
+            StageBuffer lb;
+            lb.count = lights.size();
+            lb.bytes.resize(lights.size() * sizeof(shared::GridLight));
+            if (!lights.empty()) std::memcpy(lb.bytes.data(), lights.data(), lb.bytes.size());
+            out.buffers["lgh.lights"] = std::move(lb);
+            StageBuffer hb;
+            hb.count = 1;
+            hb.bytes.resize(sizeof(hdr));
+            std::memcpy(hb.bytes.data(), &hdr, sizeof(hdr));
+            out.buffers["lgh.header"] = std::move(hb);
+        }
         if (f.lgh->rebuilt) {
             m.lgh_params = f.lgh_params;
             GL_TRY_ASSIGN(const bool refit, m.lgh_storage.fit(m.ctx, hdr));
@@ -327,19 +411,6 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         for (const graph::PassTiming& t : ex.timings)
             if (std::find(names.begin(), names.end(), t.name) != names.end()) build_timings.push_back(t);
         lgh::lgh_stats(hdr, build_timings, f.lgh->rebuilt, bytes).add_counters(out.counters);
-        if (request.want("lgh") && !lgh_overflowed) {
-            GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, m.lgh_storage.read_lights(m.ctx, hdr));
-            StageBuffer lb;
-            lb.count = lights.size();
-            lb.bytes.resize(lights.size() * sizeof(shared::GridLight));
-            if (!lights.empty()) std::memcpy(lb.bytes.data(), lights.data(), lb.bytes.size());
-            out.buffers["lgh.lights"] = std::move(lb);
-            StageBuffer hb;
-            hb.count = 1;
-            hb.bytes.resize(sizeof(hdr));
-            std::memcpy(hb.bytes.data(), &hdr, sizeof(hdr));
-            out.buffers["lgh.header"] = std::move(hb);
-        }
     }
     if (overdraw) {
         GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at("lgh.overdraw")));

@@ -13,7 +13,7 @@ using T = SettingType;
 
 // The one table. Keys are added by the features that read them.
 const SettingSpec k_table[] = {
-    {"gi", T::choice, "direct", 0, 0, "direct|ir|lgh|pathtrace",
+    {"gi", T::choice, "lgh", 0, 0, "direct|ir|lgh|pathtrace",
      "global illumination: direct only, brute-force instant radiosity, Lighting Grid Hierarchy, CPU path tracer"},
     {"vpl.count", T::integer, "0", 0, 16000000, "",
      "VPL budget: every emitter's paths scaled so that paths x max bounces = this (0 = the emitters' own budgets, "
@@ -39,9 +39,12 @@ const SettingSpec k_table[] = {
     {"terrain.key_swath", T::integer, "0", 0, 8, "", "azimuths of the restricted swath for the key light (0 = none)"},
     {"shadow.samples", T::integer, "4", 1, 16, "", "k, shadow samples per pixel"},
     {"shadow.min_level", T::integer, "2", 1, 10, "", "finest grid level that takes part in shadow sampling (the raw VPLs of lgh.min_level=0 never do; finer levels get the ratio of the others)"},
+    {"debug.nonfinite", T::boolean, "off", 0, 0, "", "scan every stage output for NaN/Inf after the frame and name the first stage that produced one (slow)"},
     {"debug.reverse_splat", T::boolean, "off", 0, 0, "", "draw the grid lights last to first (tests: the shadow-sample selection must not depend on the draw order)"},
     {"shadow.jitter", T::real, "0.5", 0, 1, "", "jitter scale s of the shadow-sample positions"},
     {"interleave", T::integer, "1", 1, 8, "", "n for n x n interleaved sampling (1 = off)"},
+    {"interleave.depth_threshold", T::real, "0.1", 0, 10, "", "relative depth step |dz|/z that stops the interleave filter"},
+    {"interleave.normal_threshold", T::real, "0.5", 0, 2, "", "1 - n_p.n_q that stops the interleave filter"},
     {"temporal", T::choice, "auto", 0, 0, "auto|on|off",
      "temporal filtering (auto: off for single frames, on for --frames N > 1 and in the editor)"},
     {"spp", T::integer, "64", 1, 1 << 20, "", "samples per pixel of the CPU path tracer (gi=pathtrace)"},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/cpu/cpu_lgh_splat.h"
 #include "render/cpu/lgh_light_index.h"
 #include "render/cpu/ray_scene.h"
 #include "shared/lights.h"
@@ -25,8 +26,12 @@ void set_rgb(rt::Image& im, size_t i, glm::vec3 v) {
 }  // namespace
 
 ShadowSelection cpu_shadow_select(const GBufferImages& g, std::span<const shared::GridLight> lights,
-                                  const shared::SplatParams& sp, const shared::ShadowParams& shp) {
+                                  const shared::SplatParams& sp, const shared::ShadowParams& shp,
+                                  const shared::InterleaveLayout* interleave) {
     const int w = g.position.width, h = g.position.height;
+    const uint32_t n = interleave ? interleave->n : 1u;
+    const float scale = shared::interleave_scale(n);
+    const std::vector<uint32_t> light_tiles = interleave_light_tiles(lights, n);
     const uint32_t k = shp.samples;
     ShadowSelection sel;
     sel.samples = k;
@@ -47,16 +52,20 @@ ShadowSelection cpu_shadow_select(const GBufferImages& g, std::span<const shared
         for (int x = 0; x < w; ++x) {
             const size_t i = size_t(y) * w + x;
             if (!(g.position.rgba[i * 4 + 3] > 0.0f)) continue;
-            const glm::vec3 p = rgb_at(g.position, i), n = rgb_at(g.normal, i), a = rgb_at(g.albedo, i);
+            const glm::vec3 p = rgb_at(g.position, i), nr = rgb_at(g.normal, i), a = rgb_at(g.albedo, i);
+            const uint32_t tile = interleave ? shared::interleave_pixel_tile(*interleave, glm::uvec2(x, y)) : 0u;
+            const uint32_t pixel = interleave ? shared::interleave_hash_pixel(*interleave, glm::uvec2(x, y)) : uint32_t(i);
             for (const LghLightIndex& li : index)
                 li.for_each_near(p, [&](uint32_t id) {
+                    if (light_tiles[id] != tile) return;
                     const shared::GridLight& gl = lights[id];
+                    const glm::vec3 intensity = gl.intensity * scale;
                     // The splat's test: only lights that add light here are candidates.
-                    const glm::vec3 c = shared::lgh_splat_radiance(sp, gl.level, gl.centre, gl.normal, gl.intensity, p, n, a);
+                    const glm::vec3 c = shared::lgh_splat_radiance(sp, gl.level, gl.centre, gl.normal, intensity, p, nr, a);
                     if (!(c.x + c.y + c.z > 0.0f)) return;
                     for (uint32_t m = 0; m < k; ++m) {
                         const shared::ShadowCandidate cand = shared::shadow_candidate(
-                            sp, shp, uint32_t(i), m, id, gl.level, gl.centre, gl.normal, gl.intensity, gl.spread, p, n, a);
+                            sp, shp, pixel, m, id, gl.level, gl.centre, gl.normal, intensity, gl.spread, p, nr, a);
                         if (!(cand.weight > 0.0f)) continue;
                         sel.sums[i * k + m] += cand.weight;
                         const uint64_t key = (uint64_t(shared::shadow_key_bits(cand)) << 32) | id;
@@ -71,8 +80,10 @@ ShadowSelection cpu_shadow_select(const GBufferImages& g, std::span<const shared
 
 ShadowTrace cpu_shadow_trace(const GBufferImages& g, std::span<const shared::GridLight> lights,
                              const ShadowSelection& sel, const shared::SplatParams& sp,
-                             const shared::ShadowParams& shp, const RayScene& rays, float ray_epsilon) {
+                             const shared::ShadowParams& shp, const RayScene& rays, float ray_epsilon,
+                             const shared::InterleaveLayout* interleave) {
     const int w = g.position.width, h = g.position.height;
+    const float scale = shared::interleave_scale(interleave ? interleave->n : 1u);
     ShadowTrace out{rt::Image(w, h), rt::Image(w, h)};
     const uint32_t k = sel.samples;
     tbb::parallel_for(0, h, [&](int y) {
@@ -87,8 +98,10 @@ ShadowTrace cpu_shadow_trace(const GBufferImages& g, std::span<const shared::Gri
                     const uint32_t id = uint32_t(slot & 0xffffffffu);
                     if (id >= lights.size()) continue;
                     const shared::GridLight& gl = lights[id];
+                    const uint32_t pixel =
+                        interleave ? shared::interleave_hash_pixel(*interleave, glm::uvec2(x, y)) : uint32_t(i);
                     const shared::ShadowCandidate c = shared::shadow_candidate(
-                        sp, shp, uint32_t(i), m, id, gl.level, gl.centre, gl.normal, gl.intensity, gl.spread, p, n, a);
+                        sp, shp, pixel, m, id, gl.level, gl.centre, gl.normal, gl.intensity * scale, gl.spread, p, n, a);
                     const glm::vec3 ue = shared::shadow_unshadowed_estimate(c, sel.sums[i * k + m]);
                     if (!(ue.x + ue.y + ue.z > 0.0f)) continue;
                     u += ue;

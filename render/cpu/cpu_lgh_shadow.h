@@ -23,15 +23,19 @@ struct ShadowSelection {
     std::vector<float> sums;
 };
 
+// With an interleave layout of n > 1, `g` is the de-interleaved G-buffer, the slots are per de-interleaved pixel,
+// each pixel's candidates are its tile's lights (x n^2) and the hash takes the pixel's screen index.
 ShadowSelection cpu_shadow_select(const GBufferImages& g, std::span<const shared::GridLight> lights,
-                                  const shared::SplatParams& sp, const shared::ShadowParams& shp);
+                                  const shared::SplatParams& sp, const shared::ShadowParams& shp,
+                                  const shared::InterleaveLayout* interleave = nullptr);
 
 struct ShadowTrace {
     rt::Image s, u;
 };
 ShadowTrace cpu_shadow_trace(const GBufferImages& g, std::span<const shared::GridLight> lights,
                              const ShadowSelection& sel, const shared::SplatParams& sp,
-                             const shared::ShadowParams& shp, const RayScene& rays, float ray_epsilon);
+                             const shared::ShadowParams& shp, const RayScene& rays, float ray_epsilon,
+                             const shared::InterleaveLayout* interleave = nullptr);
 
 // splat x R after `steps` à-trous steps over S and U (the GPU's k_shadow_denoise_steps by default).
 rt::Image cpu_shadow_denoise(const GBufferImages& g, const rt::Image& splat, const ShadowTrace& su, uint32_t steps);

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/cpu/lgh_light_index.h"
@@ -13,9 +14,20 @@ namespace {
 struct SplatLight {
     glm::vec3 centre, normal, intensity;
     uint32_t level;
+    uint32_t tile;
 };
 
 }  // namespace
+
+std::vector<uint32_t> interleave_light_tiles(std::span<const shared::GridLight> lights, uint32_t n) {
+    std::vector<uint32_t> tiles(lights.size(), 0);
+    std::vector<uint32_t> rank(shared::k_lgh_max_levels + 2, 0);
+    for (size_t i = 0; i < lights.size(); ++i) {
+        const uint32_t l = std::min<uint32_t>(lights[i].level, shared::k_lgh_max_levels + 1);
+        tiles[i] = shared::interleave_light_tile(n, rank[l]++);
+    }
+    return tiles;
+}
 
 shared::SplatParams splat_params(const shared::LghHeader& header, float alpha, uint32_t min_level, float eps) {
     shared::SplatParams p{};
@@ -28,18 +40,26 @@ shared::SplatParams splat_params(const shared::LghHeader& header, float alpha, u
 }
 
 rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLight> lights,
-                        std::span<const shared::Vpl> vpls, const shared::SplatParams& params, rt::Image* blended) {
+                        std::span<const shared::Vpl> vpls, const shared::SplatParams& params, rt::Image* blended,
+                        const shared::InterleaveLayout* interleave) {
     const int w = g.position.width, h = g.position.height;
+    const uint32_t n = interleave ? interleave->n : 1u;
+    const float scale = shared::interleave_scale(n);
+    const std::vector<uint32_t> light_tiles = interleave_light_tiles(lights, n);
     rt::Image out(w, h);
     for (size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 0.0f;
     if (blended) *blended = out;
     // Lights by level; level 0 = the raw VPLs when drawn.
     std::vector<std::vector<SplatLight>> by_level(shared::k_lgh_max_levels + 1);
-    for (const shared::GridLight& l : lights)
+    for (size_t i = 0; i < lights.size(); ++i) {
+        const shared::GridLight& l = lights[i];
         if (l.level >= 1 && l.level <= shared::k_lgh_max_levels)
-            by_level[l.level].push_back({l.centre, l.normal, l.intensity, l.level});
+            by_level[l.level].push_back({l.centre, l.normal, l.intensity * scale, l.level, light_tiles[i]});
+    }
     if (params.min_level == 0)
-        for (const shared::Vpl& v : vpls) by_level[0].push_back({v.position, v.normal, v.flux, 0u});
+        for (size_t i = 0; i < vpls.size(); ++i)
+            by_level[0].push_back({vpls[i].position, vpls[i].normal, vpls[i].flux * scale, 0u,
+                                   shared::interleave_light_tile(n, uint32_t(i))});
     std::vector<SplatLight> all;
     std::vector<LghLightIndex> index;
     for (uint32_t l = 0; l < by_level.size(); ++l) {
@@ -62,9 +82,11 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
             const glm::vec3 a(g.albedo.rgba[i], g.albedo.rgba[i + 1], g.albedo.rgba[i + 2]);
             glm::vec3 sum(0.0f);
             uint32_t count = 0;
+            const uint32_t tile = interleave ? shared::interleave_pixel_tile(*interleave, glm::uvec2(x, y)) : 0u;
             for (const LghLightIndex& li : index)
                 li.for_each_near(p, [&](uint32_t id) {
                     const SplatLight& l = all[id];
+                    if (l.tile != tile) return;
                     const glm::vec3 c = shared::lgh_splat_radiance(params, l.level, l.centre, l.normal, l.intensity, p, n, a);
                     sum += c;
                     count += c.x + c.y + c.z > 0.0f ? 1u : 0u;

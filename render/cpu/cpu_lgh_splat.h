@@ -20,8 +20,16 @@ shared::SplatParams splat_params(const shared::LghHeader& header, float alpha, u
 // The unshadowed indirect light ("indirect.unshadowed") at the G-buffer's receivers. `vpls` are read only when
 // params.min_level = 0. With `blended`, its r channel counts the lights that add light at each pixel (the GPU's
 // overdraw counter).
+//
+// With an interleave layout of n > 1 (render/cpu/cpu_interleave.h), `g` is the de-interleaved G-buffer and the
+// result the de-interleaved splat: each pixel sums only its tile's lights (light j of a level in tile j mod n^2),
+// each x n^2.
 rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLight> lights,
                         std::span<const shared::Vpl> vpls, const shared::SplatParams& params,
-                        rt::Image* blended = nullptr);
+                        rt::Image* blended = nullptr, const shared::InterleaveLayout* interleave = nullptr);
+
+// The tile (0 .. n^2 - 1) of every light: j mod n^2 with j its index among the lights of its level, in the
+// buffer's order (each level's lights are contiguous in the LGH's instance buffer, so j = i - light_first).
+std::vector<uint32_t> interleave_light_tiles(std::span<const shared::GridLight> lights, uint32_t n);
 
 }  // namespace render::cpu

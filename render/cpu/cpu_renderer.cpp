@@ -4,13 +4,16 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/cpu/cpu_interleave.h"
 #include "render/cpu/cpu_lgh_shadow.h"
 #include "render/cpu/cpu_lgh_splat.h"
+#include "render/passes/interleave.h"
 #include "render/passes/lgh_shadow.h"
 #include "render/cpu/heightfield_cpu.h"
 #include "render/cpu/lgh_build.h"
 #include "render/cpu/path_tracer.h"
 #include "render/cpu/ray_scene.h"
+#include "render/nonfinite_scan.h"
 
 namespace render::cpu {
 namespace {
@@ -137,18 +140,42 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             const float eps = float(snap.settings.real("lgh.epsilon")) * snap.scene_radius;
             const shared::SplatParams sp = splat_params(header, float(snap.settings.real("lgh.alpha")),
                                                         uint32_t(snap.settings.integer("lgh.min_level")), eps);
-            indirect = cpu_lgh_splat(*g, *lights, *vpls, sp);
+            // Interleaved sampling (n > 1): splat, selection and shadow rays on the de-interleaved G-buffer, then
+            // re-interleaved and filtered, as on the GPU.
+            const shared::InterleaveLayout il = shared::interleave_layout(
+                uint32_t(snap.settings.integer("interleave")), uint32_t(snap.width), uint32_t(snap.height));
+            const bool tiled = il.n > 1;
+            const GBufferImages tg = tiled ? cpu_deinterleave(*g, il) : GBufferImages{};
+            const GBufferImages& sg = tiled ? tg : *g;
+            const shared::InterleaveLayout* ilp = tiled ? &il : nullptr;
+            const passes::InterleaveFilterOptions fo = passes::interleave_filter_options(snap);
+            indirect = cpu_lgh_splat(sg, *lights, *vpls, sp, nullptr, ilp);
+            if (tiled) {
+                indirect = cpu_reinterleave(indirect, il);
+                if (request.want("interleave.splat")) out.images["interleave.splat"] = indirect;
+            }
             if (snap.settings.boolean("lgh.shadows")) {
-                unshadowed = indirect;
                 shared::ShadowParams shp{};
                 shp.samples = uint32_t(snap.settings.integer("shadow.samples"));
                 shp.min_level = uint32_t(snap.settings.integer("shadow.min_level"));
                 shp.jitter = float(snap.settings.real("shadow.jitter"));
                 shp.frame_seed = shared::shadow_frame_seed(snap.seed, uint32_t(snap.frame));
                 StageClock cs(out, "shadow");
-                const ShadowSelection sel = cpu_shadow_select(*g, *lights, sp, shp);
-                const ShadowTrace su = cpu_shadow_trace(*g, *lights, sel, sp, shp, *rays_, snap.ray_epsilon);
+                const ShadowSelection sel = cpu_shadow_select(sg, *lights, sp, shp, ilp);
+                ShadowTrace su = cpu_shadow_trace(sg, *lights, sel, sp, shp, *rays_, snap.ray_epsilon, ilp);
+                if (tiled) {
+                    su.s = cpu_reinterleave(su.s, il);
+                    su.u = cpu_reinterleave(su.u, il);
+                    std::vector<rt::Image> f =
+                        cpu_interleave_filter(*g, {&indirect, &su.s, &su.u}, fo.depth_threshold, fo.normal_threshold);
+                    indirect = std::move(f[0]);
+                    su.s = std::move(f[1]);
+                    su.u = std::move(f[2]);
+                }
+                unshadowed = indirect;
                 indirect = cpu_shadow_denoise(*g, unshadowed, su, passes::k_shadow_denoise_steps);
+            } else if (tiled) {
+                indirect = std::move(cpu_interleave_filter(*g, {&indirect}, fo.depth_threshold, fo.normal_threshold)[0]);
             }
             terms.push_back(&indirect);
         }
@@ -192,6 +219,20 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
         if (!terrain.key.rgba.empty()) keep("terrain.key", terrain.key);
     }
     keep("final", out.final);
+    if (snap.settings.boolean("debug.nonfinite")) {
+        // The mirror's stages in the order it computed them.
+        std::vector<StageImage> stages = {{"gbuffer.position", "cpu gbuffer", &g->position},
+                                          {"gbuffer.normal", "cpu gbuffer", &g->normal},
+                                          {"gbuffer.albedo", "cpu gbuffer", &g->albedo},
+                                          {"gbuffer.emission", "cpu gbuffer", &g->emission},
+                                          {"gbuffer.motion", "cpu gbuffer", &g->motion},
+                                          {"direct", "cpu direct", &direct}};
+        if (!unshadowed.rgba.empty()) stages.push_back({"indirect.unshadowed", "cpu lgh-splat", &unshadowed});
+        if (!indirect.rgba.empty()) stages.push_back({"indirect", rt::str("cpu ", gi), &indirect});
+        if (!snap.terrains.empty()) stages.push_back({"terrain.gi", "cpu heightfield", &terrain.gi});
+        stages.push_back({"final", "cpu compose", &out.final});
+        GL_TRY(first_non_finite(stages));
+    }
     out.counters["triangles.dropped"] = geometry_.degenerate_dropped();
     return out;
 }

@@ -17,17 +17,16 @@ rt::Status GpuScene::put(vk::Buffer& buf, const void* data, size_t bytes, const 
 }
 
 rt::Status GpuScene::upload_meshes(const FrameSnapshot& snap) {
-    std::vector<const rt::MeshData*> now;
-    for (const auto& m : snap.meshes) now.push_back(m.get());
-    std::vector<const rt::TextureData*> tex_now;
-    for (const auto& t : snap.textures) tex_now.push_back(t.get());
-    if (now == uploaded_meshes_ && tex_now == uploaded_textures_) return {};
+    const std::vector<std::shared_ptr<const rt::MeshData>>& now = snap.meshes;
+    const std::vector<std::shared_ptr<const rt::TextureData>>& tex_now = snap.textures;
+    // Unchanged meshes and textures keep their buffers; a first frame creates them even for an empty scene.
+    if (positions_ && now == uploaded_meshes_ && tex_now == uploaded_textures_) return {};
 
     std::vector<glm::vec3> pos, nrm;
     std::vector<glm::vec2> uv;
     std::vector<glm::uvec3> tri;
     mesh_table_.clear();
-    for (const rt::MeshData* m : now) {
+    for (const auto& m : now) {
         shared::GpuMesh gm{};
         gm.first_vertex = static_cast<uint32_t>(pos.size());
         gm.first_triangle = static_cast<uint32_t>(tri.size());
@@ -53,7 +52,7 @@ rt::Status GpuScene::upload_meshes(const FrameSnapshot& snap) {
 
     std::vector<shared::GpuTexture> tex_table;
     std::vector<glm::vec4> texels;
-    for (const rt::TextureData* t : tex_now) {
+    for (const auto& t : tex_now) {
         shared::GpuTexture g{};
         g.offset = static_cast<uint32_t>(texels.size());
         g.width = t ? static_cast<uint32_t>(t->width) : 0;
@@ -65,8 +64,8 @@ rt::Status GpuScene::upload_meshes(const FrameSnapshot& snap) {
     }
     GL_TRY(put(textures_, tex_table.data(), tex_table.size() * sizeof(shared::GpuTexture), "scene.textures"));
     GL_TRY(put(texels_, texels.data(), texels.size() * sizeof(glm::vec4), "scene.texels"));
-    uploaded_meshes_ = std::move(now);
-    uploaded_textures_ = std::move(tex_now);
+    uploaded_meshes_ = now;
+    uploaded_textures_ = tex_now;
     return {};
 }
 

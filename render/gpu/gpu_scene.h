@@ -49,8 +49,9 @@ private:
     vk::Context& ctx_;
     vk::Buffer positions_, normals_, uvs_, triangles_, meshes_, instances_, materials_, textures_, texels_, lights_,
         constants_;
-    std::vector<const rt::MeshData*> uploaded_meshes_;
-    std::vector<const rt::TextureData*> uploaded_textures_;
+    // What the buffers hold, held (a replaced mesh cannot be freed and its address reused by the new one).
+    std::vector<std::shared_ptr<const rt::MeshData>> uploaded_meshes_;
+    std::vector<std::shared_ptr<const rt::TextureData>> uploaded_textures_;
     std::vector<shared::GpuMesh> mesh_table_;
     std::vector<Draw> draws_;
     uint32_t instance_count_ = 0, light_count_ = 0, total_triangles_ = 0;

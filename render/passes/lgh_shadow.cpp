@@ -16,6 +16,12 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
     };
     const SceneHandles sh = env.h;
     const size_t n = splat.sums.size();
+    // In de-interleaved space when interleaving (gb is then the de-interleaved G-buffer).
+    const shared::InterleaveLayout il = interleave_layout(options, g.output_width(), g.output_height());
+    const bool tiled = il.n > 1;
+    const uint32_t fb_w = shared::interleave_image_width(il), fb_h = shared::interleave_image_height(il);
+    const graph::ImageSize fb_size = tiled ? graph::ImageSize::absolute(fb_w, fb_h) : graph::ImageSize::rel(1.0f);
+    const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
     const Data& d = g.add_pass<Data>(
         "shadow-trace",
         [&](graph::Builder& b, Data& d) {
@@ -23,8 +29,10 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
             d.normal = b.read(gb.normal, Access::storage_read_compute);
             d.albedo = b.read(gb.albedo, Access::storage_read_compute);
             for (size_t t = 0; t < n; ++t) d.sums[t] = b.read(splat.sums[t], Access::storage_read_compute);
-            d.s = b.write(b.create_image("shadow.s", {VK_FORMAT_R32G32B32A32_SFLOAT}), Access::storage_write_compute);
-            d.u = b.write(b.create_image("shadow.u", {VK_FORMAT_R32G32B32A32_SFLOAT}), Access::storage_write_compute);
+            d.s = b.write(b.create_image(tiled ? "interleave.tiles.s" : "shadow.s", {f32x4, fb_size}),
+                          Access::storage_write_compute);
+            d.u = b.write(b.create_image(tiled ? "interleave.tiles.u" : "shadow.u", {f32x4, fb_size}),
+                          Access::storage_write_compute);
             d.frame = b.read(sh.frame, Access::storage_read_compute);
             d.header = b.read(lgh.header, Access::storage_read_compute);
             d.lights = b.read(lgh.lights, Access::storage_read_compute);
@@ -32,7 +40,7 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
             d.bvh = b.read(sh.bvh, Access::storage_read_compute);
             d.counters = b.write(counters, Access::storage_read_write_compute);
         },
-        [p, options, n](graph::PassContext& pc, const Data& d) {
+        [p, options, n, fb_w, fb_h](graph::PassContext& pc, const Data& d) {
             vk::Cmd& cmd = pc.cmd();
             cmd.bind(*p);
             auto sum = [&](size_t t) { return pc.view(d.sums[t < n ? t : 0]); };
@@ -53,8 +61,8 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
                              .buffer(9, pc.buffer(d.bvh))
                              .buffer(11, pc.buffer(d.counters)));
             const VkExtent2D ext = pc.output_size();
-            cmd.push(splat_push(options, ext.width));
-            cmd.dispatch_threads(ext.width, ext.height);
+            cmd.push(splat_push(options, ext.width, ext.height));
+            cmd.dispatch_threads(fb_w, fb_h);
         });
     counters = d.counters;
     return ShadowImages{d.s, d.u};

@@ -3,6 +3,9 @@
 //                   ray; the averages over the k sub-samples ("shadow.s", "shadow.u")
 //   shadow-denoise  à-trous steps over S and U with the same edge-stopping weights, then the shadowed indirect
 //                   light = splat x lum(F(S)) / lum(F(U)) ("indirect")
+// With interleaved sampling (options.interleave > 1) the trace runs on the de-interleaved G-buffer and writes
+// "interleave.tiles.s" / "interleave.tiles.u" in de-interleaved space; the denoise takes the re-interleaved,
+// filtered S and U (render/passes/interleave.h).
 #pragma once
 #include "render/lgh/build.h"
 #include "render/passes/gbuffer.h"

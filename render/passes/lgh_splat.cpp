@@ -18,12 +18,18 @@ SplatOptions splat_options(const FrameSnapshot& snap) {
     o.shadow_jitter = static_cast<float>(snap.settings.real("shadow.jitter"));
     o.frame_seed = shared::shadow_frame_seed(snap.seed, static_cast<uint32_t>(snap.frame));
     o.reverse_order = snap.settings.boolean("debug.reverse_splat");
+    o.interleave = static_cast<uint32_t>(snap.settings.integer("interleave"));
     return o;
 }
 
-SplatPush splat_push(const SplatOptions& o, uint32_t width) {
+shared::InterleaveLayout interleave_layout(const SplatOptions& o, uint32_t width, uint32_t height) {
+    return shared::interleave_layout(o.interleave, width, height);
+}
+
+SplatPush splat_push(const SplatOptions& o, uint32_t width, uint32_t height) {
+    const shared::InterleaveLayout il = interleave_layout(o, width, height);
     return SplatPush{o.alpha, o.eps * o.eps, o.min_level, width, o.shadow_samples, o.shadow_min_level,
-                     o.shadow_jitter, o.frame_seed};
+                     o.shadow_jitter, o.frame_seed, il.n, il.tile_w, il.tile_h, height};
 }
 
 rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
@@ -69,6 +75,11 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         BufferHandle header, count, args;
     };
     const uint32_t vpl_capacity = vpls.capacity;
+    // The splat's images: the screen, or the de-interleaved image (n ceil(W/n) x n ceil(H/n)) when interleaving.
+    const shared::InterleaveLayout il = interleave_layout(options, g.output_width(), g.output_height());
+    const bool tiled = il.n > 1;
+    const uint32_t fb_w = shared::interleave_image_width(il), fb_h = shared::interleave_image_height(il);
+    const graph::ImageSize fb_size = tiled ? graph::ImageSize::absolute(fb_w, fb_h) : graph::ImageSize::rel(1.0f);
     const ArgsData& a = g.add_pass<ArgsData>(
         "lgh-splat-args",
         [&](graph::Builder& b, ArgsData& d) {
@@ -94,7 +105,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     };
     BufferHandle slots;
     if (samples > 0) {
-        const VkDeviceSize bytes = VkDeviceSize(g.output_width()) * g.output_height() * samples * 8;
+        const VkDeviceSize bytes = VkDeviceSize(fb_w) * fb_h * samples * 8;
         const ClearData& c = g.add_pass<ClearData>(
             "shadow-clear",
             [&](graph::Builder& b, ClearData& d) {
@@ -118,10 +129,11 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.normal = b.read(gb.normal, Access::storage_read_fragment);
             d.albedo = b.read(gb.albedo, Access::storage_read_fragment);
             d.depth = b.read(gb.depth, Access::depth_read);
-            d.out = b.write(b.create_image("indirect.unshadowed", {f32x4}), Access::color_blend);
-            if (count) d.overdraw = b.write(b.create_image("lgh.overdraw", {f32x4}), Access::color_blend);
+            d.out = b.write(b.create_image(tiled ? "interleave.tiles.splat" : "indirect.unshadowed", {f32x4, fb_size}),
+                            Access::color_blend);
+            if (count) d.overdraw = b.write(b.create_image("lgh.overdraw", {f32x4, fb_size}), Access::color_blend);
             for (uint32_t t = 0; t < sum_targets; ++t)
-                d.sums[t] = b.write(b.create_image(rt::str("shadow.sums.", t), {f32x4}), Access::color_blend);
+                d.sums[t] = b.write(b.create_image(rt::str("shadow.sums.", t), {f32x4, fb_size}), Access::color_blend);
             if (samples > 0) d.slots = b.write(slots, Access::storage_read_write_fragment);
             d.frame = b.read(sh.frame, Access::storage_read_vertex);
             d.header = b.read(lgh.header, Access::storage_read_vertex);
@@ -131,9 +143,10 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.vpls = b.read(d.vpls, Access::storage_read_fragment);
             d.args = b.read(a.args, Access::indirect);
         },
-        [light_pipe, vpl_pipe, count, options, sum_targets](graph::PassContext& pc, const SplatData& d) {
+        [light_pipe, vpl_pipe, count, options, sum_targets, fb_w, fb_h](graph::PassContext& pc, const SplatData& d) {
             vk::Cmd& cmd = pc.cmd();
-            const VkExtent2D ext = pc.output_size();
+            const VkExtent2D screen = pc.output_size();
+            const VkExtent2D ext{fb_w, fb_h};
             VkClearValue zero{};
             std::vector<VkRenderingAttachmentInfo> colors = {pc.attachment(d.out, VK_ATTACHMENT_LOAD_OP_CLEAR, zero)};
             if (count) colors.push_back(pc.attachment(d.overdraw, VK_ATTACHMENT_LOAD_OP_CLEAR, zero));
@@ -148,7 +161,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;   // read-only: nothing to store
             ri.pDepthAttachment = &depth;
             cmd.begin_rendering(ri);
-            const SplatPush push = splat_push(options, ext.width);
+            const SplatPush push = splat_push(options, screen.width, screen.height);
             auto draw = [&](const vk::Pipeline& p, VkDeviceSize offset) {
                 cmd.bind(p);
                 cmd.set_viewport_scissor(0, 0, ext.width, ext.height);

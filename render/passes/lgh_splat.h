@@ -9,6 +9,7 @@
 #include "render/passes/pass_env.h"
 #include "render/passes/vpl.h"
 #include "runtime/image.h"
+#include "shared/lgh_splat.h"
 
 namespace render::passes {
 
@@ -23,7 +24,13 @@ struct SplatOptions {
     float shadow_jitter = 0.5f;
     uint32_t frame_seed = 0;
     bool reverse_order = false;   // draw the lights in reverse order (tests: the selection is order-independent)
+    // Interleaved sampling (render/passes/interleave.h): n x n tiles; n > 1 makes the G-buffer given to the splat
+    // and the shadow trace the de-interleaved one, and their outputs de-interleaved images.
+    uint32_t interleave = 1;
 };
+
+// The interleave layout of the options for a screen of width x height (shaders/shared/lgh_splat.h).
+shared::InterleaveLayout interleave_layout(const SplatOptions& o, uint32_t width, uint32_t height);
 
 // The push constants of the splat and shadow-trace shaders.
 struct SplatPush {
@@ -32,8 +39,10 @@ struct SplatPush {
     uint32_t samples, shadow_min_level;
     float jitter;
     uint32_t frame_seed;
+    uint32_t interleave, tile_w, tile_h, height;
 };
-SplatPush splat_push(const SplatOptions& o, uint32_t width);
+// `width` x `height`: the screen (the graph's output size).
+SplatPush splat_push(const SplatOptions& o, uint32_t width, uint32_t height);
 
 SplatOptions splat_options(const FrameSnapshot& snap);
 

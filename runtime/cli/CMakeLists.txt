@@ -4,4 +4,5 @@ add_executable(gridlight ${gl_cli_sources})
 target_link_libraries(gridlight PRIVATE gridlight::render gridlight::runtime gridlight::ecs gridlight::options
                                         nlohmann_json::nlohmann_json)
 target_compile_definitions(gridlight PRIVATE
-  GRIDLIGHT_BUILD_DESCRIPTION="${CMAKE_BUILD_TYPE} gcc ${CMAKE_CXX_COMPILER_VERSION}")
+  GRIDLIGHT_BUILD_DESCRIPTION="${CMAKE_BUILD_TYPE} gcc ${CMAKE_CXX_COMPILER_VERSION}"
+  GRIDLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

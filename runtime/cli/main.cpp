@@ -21,6 +21,7 @@ const Command k_commands[] = {
     {"compare", cli::cmd_compare, "compare two images: rmse, relmse, max abs difference, FLIP"},
     {"golden", cli::cmd_golden, "golden-image frame tests: render the cases, compare with the goldens (--update)"},
     {"bench", cli::cmd_bench, "run a benchmark and print its figures as JSON"},
+    {"report", cli::cmd_report, "error against run time over a sweep of configurations (CSV, JSON, plots)"},
 };
 
 void print_usage(FILE* f) {

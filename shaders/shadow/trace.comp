@@ -32,6 +32,7 @@ layout(set = 0, binding = 11, std430) buffer Counters { uint bound_hits; } count
 layout(push_constant) uniform Push {
     float alpha; float eps2; uint min_level; uint width;
     uint samples; uint shadow_min_level; float jitter; uint frame_seed;
+    uint interleave; uint tile_w; uint tile_h; uint height;
 } pc;
 
 float weight_sum(ivec2 px, uint m) {
@@ -43,7 +44,9 @@ float weight_sum(ivec2 px, uint m) {
 
 void main() {
     ivec2 px = ivec2(gl_GlobalInvocationID.xy);
-    if (px.x >= int(frame.width) || px.y >= int(frame.height)) return;
+    // The de-interleaved image (the screen when interleave = 1).
+    uint fb_w = pc.tile_w * pc.interleave, fb_h = pc.tile_h * pc.interleave;
+    if (px.x >= int(fb_w) || px.y >= int(fb_h)) return;
     vec4 pos = imageLoad(g_position, px);
     vec3 s_sum = vec3(0.0), u_sum = vec3(0.0);
     if (pos.w > 0.0) {
@@ -57,14 +60,17 @@ void main() {
         p.min_level = pc.min_level;
         p.top_level = hdr.levels;
         ShadowParams sh = ShadowParams(pc.samples, pc.shadow_min_level, pc.jitter, pc.frame_seed);
-        uint pixel = uint(px.y) * pc.width + uint(px.x);
+        InterleaveLayout il = InterleaveLayout(pc.interleave, pc.width, pc.height, pc.tile_w, pc.tile_h);
+        uint pixel = interleave_hash_pixel(il, uvec2(px));      // the screen pixel's index
+        uint slot_pixel = uint(px.y) * fb_w + uint(px.x);
+        float scale = interleave_scale(pc.interleave);
         for (uint m = 0u; m < pc.samples; ++m) {
-            uint64_t slot = slots[pixel * pc.samples + m];
+            uint64_t slot = slots[slot_pixel * pc.samples + m];
             if (slot == ~uint64_t(0)) continue;
             uint id = uint(slot & 0xffffffffUL);
             GridLight g = lights[id];
-            ShadowCandidate c = shadow_candidate(p, sh, pixel, m, id, g.level, g.centre, g.normal, g.intensity,
-                                                 g.spread, x, n, albedo);
+            ShadowCandidate c = shadow_candidate(p, sh, pixel, m, id, g.level, g.centre, g.normal,
+                                                 g.intensity * scale, g.spread, x, n, albedo);
             float wsum = weight_sum(px, m);
             vec3 u = shadow_unshadowed_estimate(c, wsum);
             if (u.x + u.y + u.z <= 0.0) continue;

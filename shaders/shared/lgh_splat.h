@@ -29,12 +29,23 @@ GRID_FN float lgh_splat_blend(SplatParams p, uint level, vec3 centre, vec3 x) {
     return lgh_blend(length(x - centre), level, p.min_level, p.top_level, r);
 }
 
+// The normal a grid light emits with. Its averaged normal n̄ (length |n̄| <= 1, the coherence of the normals it
+// stands for) as a clamped-cosine lobe under-estimates the sum of its VPLs' clamped cosines wherever they disagree
+// (Σ max(0, x_j) >= max(0, Σ x_j)), while the renormalised n̄ over-estimates it off the lobe's axis; the lobe of
+// length sqrt(|n̄|), their geometric mean, is what we emit with. Measured on cornell (10K VPLs, 64², relmse of the
+// unshadowed LGH against the brute-force sum): alpha 1 0.10 -> 0.049, alpha 2 0.031 -> 0.011, alpha 4 0.0074 ->
+// 0.0036 (the renormalised lobe: 0.074, 0.022, 0.0060, with 5 % too much energy at alpha 4).
+GRID_FN vec3 lgh_emission_normal(vec3 averaged) {
+    float len = length(averaged);
+    return len > 0.0f ? averaged * (1.0f / sqrt(len)) : averaged;
+}
+
 // B_l(d) · the light's unshadowed radiance at x (normal n, albedo): 0 when B <= 0 or the light is behind x.
 GRID_FN vec3 lgh_splat_radiance(SplatParams p, uint level, vec3 centre, vec3 normal, vec3 intensity, vec3 x,
                                 vec3 n, vec3 albedo) {
     float b = lgh_splat_blend(p, level, centre, x);
     if (!(b > 0.0f)) return vec3(0.0f);
-    return vpl_radiance(centre, normal, intensity, x, n, albedo, p.eps2) * b;
+    return vpl_radiance(centre, lgh_emission_normal(normal), intensity, x, n, albedo, p.eps2) * b;
 }
 
 // Extent of a light's support: 2 r_l, negative (unbounded) for the top level.
@@ -89,6 +100,99 @@ GRID_FN float splat_near_depth(mat4 view_proj, vec3 centre, float support) {
     vec3 p = centre - forward * support;
     vec4 c = view_proj * vec4(p.x, p.y, p.z, 1.0f);
     return c.w > 0.0f ? c.z / c.w : 0.0f;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Interleaved sampling (issue L5): n x n tiles of tw x th = ceil(W/n) x ceil(H/n) pixels each, side by side in a
+// de-interleaved image of n tw x n th pixels. Screen pixel (x, y) lives in tile (x mod n, y mod n) at
+// ((x mod n) tw + x / n, (y mod n) th + y / n); the padding (tile pixels whose screen pixel is beyond W or H)
+// holds no geometry. Light j of each level (j = its index within the level; raw VPL j at level 0) lights only
+// tile j mod n^2 (tile t = (t mod n, t / n)), its contribution x n^2. The shadow hash of a pixel is always its
+// SCREEN index y W + x, wherever the pixel lives; slots are indexed by the de-interleaved pixel.
+// n = 1 is the identity layout (tw = W, th = H).
+
+struct InterleaveLayout {
+    uint n;
+    uint width, height;     // screen W, H
+    uint tile_w, tile_h;    // ceil(W / n), ceil(H / n)
+};
+
+GRID_FN InterleaveLayout interleave_layout(uint n, uint width, uint height) {
+    InterleaveLayout l;
+    l.n = max(n, 1u);
+    l.width = width;
+    l.height = height;
+    l.tile_w = (width + l.n - 1u) / l.n;
+    l.tile_h = (height + l.n - 1u) / l.n;
+    return l;
+}
+
+// The de-interleaved image's size.
+GRID_FN uint interleave_image_width(InterleaveLayout l) { return l.n * l.tile_w; }
+GRID_FN uint interleave_image_height(InterleaveLayout l) { return l.n * l.tile_h; }
+
+// Where screen pixel (x, y) lives in the de-interleaved image.
+GRID_FN uvec2 interleave_tile_pixel(InterleaveLayout l, uvec2 screen) {
+    return uvec2((screen.x % l.n) * l.tile_w + screen.x / l.n, (screen.y % l.n) * l.tile_h + screen.y / l.n);
+}
+
+// The screen pixel of de-interleaved pixel d (beyond W or H in the padding).
+GRID_FN uvec2 interleave_screen_pixel(InterleaveLayout l, uvec2 d) {
+    return uvec2((d.x % l.tile_w) * l.n + d.x / l.tile_w, (d.y % l.tile_h) * l.n + d.y / l.tile_h);
+}
+
+// The index the shadow hash uses for de-interleaved pixel d: its screen pixel's y W + x.
+GRID_FN uint interleave_hash_pixel(InterleaveLayout l, uvec2 d) {
+    uvec2 s = interleave_screen_pixel(l, d);
+    return s.y * l.width + s.x;
+}
+
+// The tile (0 .. n^2 - 1) of light j of a level, and the tile of de-interleaved pixel d.
+GRID_FN uint interleave_light_tile(uint n, uint j) { return j % (n * n); }
+GRID_FN uint interleave_pixel_tile(InterleaveLayout l, uvec2 d) { return (d.y / l.tile_h) * l.n + d.x / l.tile_w; }
+
+// The factor of a light's contribution: n^2 (exactly 1 when n = 1).
+GRID_FN float interleave_scale(uint n) { return float(n * n); }
+
+// The geometry-aware filter after re-interleaving: a separable Gaussian (sigma 3, 17 taps) whose walk from the
+// centre along each axis stops at the first pair of neighbours with a discontinuity between them.
+GRID_CONST int k_interleave_filter_radius = 8;
+
+GRID_FN float interleave_filter_tap(int k) {
+    int a = abs(k);
+    if (a == 0) return 1.0f;
+    if (a == 1) return 0.945959f;
+    if (a == 2) return 0.800737f;
+    if (a == 3) return 0.606531f;
+    if (a == 4) return 0.411112f;
+    if (a == 5) return 0.249352f;
+    if (a == 6) return 0.135335f;
+    if (a == 7) return 0.065729f;
+    if (a == 8) return 0.028566f;
+    return 0.0f;
+}
+
+// The filter works on albedo-demodulated values (irradiance-like: texture and wall colours do not blur into their
+// neighbours, and a black emitter stays black): v / albedo per channel, 0 where a channel's albedo is 0; the
+// result is modulated by the centre's albedo again. Only receivers with geometry and some albedo take part.
+GRID_FN bool interleave_filter_receiver(float position_w, vec3 albedo) {
+    return position_w > 0.0f && max(albedo.x, max(albedo.y, albedo.z)) > 0.0f;
+}
+
+GRID_FN vec3 interleave_demodulate(vec3 v, vec3 albedo) {
+    return vec3(albedo.x > 0.0f ? v.x / albedo.x : 0.0f, albedo.y > 0.0f ? v.y / albedo.y : 0.0f,
+                albedo.z > 0.0f ? v.z / albedo.z : 0.0f);
+}
+
+// A discontinuity between neighbours p and q (distance to the eye z, normal n, geometry flags g): geometry on
+// one side only, a relative depth step |z_p - z_q| / min(z_p, z_q) above depth_threshold, or 1 - n_p.n_q above
+// normal_threshold.
+GRID_FN bool interleave_discontinuity(bool g_p, bool g_q, float z_p, float z_q, vec3 n_p, vec3 n_q,
+                                      float depth_threshold, float normal_threshold) {
+    if (g_p != g_q) return true;
+    if (!g_p) return false;
+    if (abs(z_p - z_q) > depth_threshold * min(z_p, z_q)) return true;
+    return 1.0f - dot(n_p, n_q) > normal_threshold;
 }
 
 GRID_SHARED_END

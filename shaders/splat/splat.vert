@@ -18,6 +18,7 @@ layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
 layout(push_constant) uniform Push {
     float alpha; float eps2; uint min_level; uint width;
     uint samples; uint shadow_min_level; float jitter; uint frame_seed;
+    uint interleave; uint tile_w; uint tile_h; uint height;
 } pc;
 
 layout(location = 0) flat out uint v_light;
@@ -51,6 +52,23 @@ void main() {
     float z = full ? 0.0 : max(splat_near_depth(frame.camera.view_proj, centre, support), 0.0);
     // Triangle-strip corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1); an empty rectangle collapses to a point.
     uint c = uint(gl_VertexIndex);
+    // Interleaved sampling: light j of its level lights only tile j mod n^2; its screen rectangle moves into that
+    // tile (screen pixel centre x + 0.5 -> tile pixel centre (x - tx) / n + 0.5 of tile column tx), clamped to the
+    // tile so that it never reaches a neighbour.
+    if (pc.interleave > 1u && rect.x <= rect.z) {
+        uint j = k_raw_vpls ? i : i - hdr.level[level - 1u].light_first;
+        uint t = interleave_light_tile(pc.interleave, j);
+        vec2 tile = vec2(float(t % pc.interleave), float(t / pc.interleave));
+        vec2 screen = vec2(pc.width, pc.height);
+        vec2 tsize = vec2(pc.tile_w, pc.tile_h);
+        vec2 fb = tsize * float(pc.interleave);
+        vec2 lo = (rect.xy * 0.5 + 0.5) * screen;
+        vec2 hi = (rect.zw * 0.5 + 0.5) * screen;
+        vec2 origin = tile * tsize;
+        lo = clamp(origin + (lo - tile - 0.5) / float(pc.interleave) + 0.5, origin, origin + tsize);
+        hi = clamp(origin + (hi - tile - 0.5) / float(pc.interleave) + 0.5, origin, origin + tsize);
+        rect = vec4(lo / fb * 2.0 - 1.0, hi / fb * 2.0 - 1.0);
+    }
     vec2 xy = rect.x <= rect.z ? vec2((c & 1u) != 0u ? rect.z : rect.x, (c & 2u) != 0u ? rect.w : rect.y)
                                : vec2(-2.0);
     gl_Position = vec4(xy, z, 1.0);

@@ -23,6 +23,7 @@ layout(set = 0, binding = 7, std430) buffer SlotBuf { uint64_t slots[]; };
 layout(push_constant) uniform Push {
     float alpha; float eps2; uint min_level; uint width;
     uint samples; uint shadow_min_level; float jitter; uint frame_seed;
+    uint interleave; uint tile_w; uint tile_h; uint height;
 } pc;
 
 layout(location = 0) flat in uint v_light;
@@ -57,24 +58,29 @@ void main() {
         p.top_level = v_top;
         vec3 n = imageLoad(g_normal, px).xyz;
         vec3 albedo = imageLoad(g_albedo, px).rgb;
+        // Interleaved sampling: the light's contribution x n^2 (its tile holds 1 / n^2 of the lights).
+        float scale = interleave_scale(pc.interleave);
         if (k_raw_vpls) {
             Vpl v = vpls[v_light];
-            c = lgh_splat_radiance(p, 0u, v.position, v.normal, v.flux, pos.xyz, n, albedo);
+            c = lgh_splat_radiance(p, 0u, v.position, v.normal, v.flux * scale, pos.xyz, n, albedo);
         } else {
             GridLight g = lights[v_light];
-            c = lgh_splat_radiance(p, g.level, g.centre, g.normal, g.intensity, pos.xyz, n, albedo);
+            vec3 intensity = g.intensity * scale;
+            c = lgh_splat_radiance(p, g.level, g.centre, g.normal, intensity, pos.xyz, n, albedo);
 #ifdef SPLAT_SELECT
             if (c.x + c.y + c.z > 0.0) {
                 ShadowParams sh = ShadowParams(pc.samples, pc.shadow_min_level, pc.jitter, pc.frame_seed);
-                uint pixel = uint(px.y) * pc.width + uint(px.x);
+                InterleaveLayout il = InterleaveLayout(pc.interleave, pc.width, pc.height, pc.tile_w, pc.tile_h);
+                uint pixel = interleave_hash_pixel(il, uvec2(px));      // the screen pixel's index
+                uint slot_pixel = uint(px.y) * pc.tile_w * pc.interleave + uint(px.x);
                 for (uint m = 0u; m < pc.samples; ++m) {
                     ShadowCandidate cand = shadow_candidate(p, sh, pixel, m, v_light, g.level, g.centre, g.normal,
-                                                            g.intensity, g.spread, pos.xyz, n, albedo);
+                                                            intensity, g.spread, pos.xyz, n, albedo);
                     if (!(cand.weight > 0.0)) continue;
                     f[m] = cand.weight;
                     selected = true;
                     uint64_t key = (uint64_t(shadow_key_bits(cand)) << 32) | uint64_t(v_light);
-                    uint slot = pixel * pc.samples + m;
+                    uint slot = slot_pixel * pc.samples + m;
                     // Slots only decrease: read first, and race only when this key would win.
                     if (key < slots[slot]) atomicMin(slots[slot], key);
                 }

@@ -56,4 +56,20 @@ TEST_F(GpuTest, SphereOnPlaneDirectLightGpuMatchesCpu) {
     expect_mirror(render_both(ctx(), "sphere-on-plane", 96, 72), 1e-4);
 }
 
+// debug.nonfinite scans every stage output of a full GI frame (VPLs, LGH, splat, shadows, denoise) after it ran.
+TEST_F(GpuTest, FullGiFrameHasNoNonFiniteStageOutput) {
+    auto scene = rt::make_builtin_scene("cornell");
+    ASSERT_TRUE(scene.ok());
+    test::RenderSetup setup;
+    setup.width = setup.height = 32;
+    ASSERT_TRUE(setup.settings.set("gi", "lgh").ok());
+    ASSERT_TRUE(setup.settings.set("vpl.count", "3000").ok());
+    ASSERT_TRUE(setup.settings.set("debug.nonfinite", "on").ok());
+    auto snap = test::snapshot_of(*scene, setup);
+    ASSERT_TRUE(snap.ok());
+    auto gpu = render::GpuRenderer::create(ctx());
+    auto f = (*gpu)->render(*snap, {});
+    EXPECT_TRUE(f.ok()) << f.error().message;
+}
+
 }  // namespace

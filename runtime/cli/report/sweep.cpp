@@ -1,0 +1,69 @@
+#include "runtime/cli/report/sweep.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "runtime/settings.h"
+
+namespace cli::report {
+namespace {
+
+// vpl.count asks for light-path slots; cornell fills about 62 % of them (gridlight bench vpl).
+std::string slots_for(double vpls) { return std::to_string(static_cast<long long>(std::ceil(vpls / 0.62))); }
+
+std::string vpl_label(double v) {
+    return v >= 1e6 ? std::to_string(int(v / 1e6)) + "M" : std::to_string(int(v / 1e3)) + "K";
+}
+
+}  // namespace
+
+std::vector<SweepConfig> default_sweep() {
+    std::vector<SweepConfig> s;
+    for (double vpls : {1e3, 1e4, 1e5, 1e6})
+        for (const char* alpha : {"1", "2"})
+            for (const char* k : {"1", "4"})
+                s.push_back({rt::str("lgh ", vpl_label(vpls), " a", alpha, " k", k), "lgh",
+                             {{"vpl.count", slots_for(vpls)}, {"lgh.alpha", alpha}, {"shadow.samples", k}}});
+    for (double vpls : {1e3, 3e3, 1e4})
+        s.push_back({rt::str("ir ", vpl_label(vpls)), "ir", {{"vpl.count", slots_for(vpls)}}});
+    return s;
+}
+
+rt::Result<std::vector<SweepConfig>> load_sweep(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return rt::Error{rt::str(path, ": cannot open the sweep file")};
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) return rt::Error{rt::str(path, ": not valid JSON")};
+    if (!j.is_object() || !j.contains("configs") || !j["configs"].is_array() || j["configs"].empty())
+        return rt::Error{rt::str(path, ": expected an object with a non-empty array \"configs\"")};
+    std::vector<SweepConfig> out;
+    for (size_t i = 0; i < j["configs"].size(); ++i) {
+        const nlohmann::json& c = j["configs"][i];
+        const std::string where = rt::str(path, ": configs[", i, "]");
+        if (!c.is_object()) return rt::Error{rt::str(where, ": expected an object")};
+        SweepConfig sc;
+        if (!c.contains("name") || !c["name"].is_string()) return rt::Error{rt::str(where, ".name: expected a string")};
+        sc.name = c["name"].get<std::string>();
+        if (!c.contains("method") || !c["method"].is_string())
+            return rt::Error{rt::str(where, " (", sc.name, ").method: expected \"lgh\" or \"ir\"")};
+        sc.method = c["method"].get<std::string>();
+        if (sc.method != "lgh" && sc.method != "ir")
+            return rt::Error{rt::str(where, " (", sc.name, ").method: '", sc.method, "' is not \"lgh\" or \"ir\"")};
+        if (c.contains("settings")) {
+            if (!c["settings"].is_object()) return rt::Error{rt::str(where, " (", sc.name, ").settings: expected an object")};
+            rt::Settings check;
+            for (const auto& [k, v] : c["settings"].items()) {
+                const std::string value = v.is_string() ? v.get<std::string>() : v.dump();
+                if (auto st = check.set(k, value); !st)
+                    return rt::Error{rt::str(where, " (", sc.name, ").settings.", k, ": ", st.error().message)};
+                sc.settings[k] = value;
+            }
+        }
+        out.push_back(std::move(sc));
+    }
+    return out;
+}
+
+}  // namespace cli::report
