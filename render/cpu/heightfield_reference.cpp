@@ -8,6 +8,7 @@
 
 #include "render/cpu/cpu_surface.h"
 #include "runtime/process.h"
+#include "runtime/quadrature.h"
 #include "shared/lights.h"
 #include "shared/random.h"
 #include "shared/sampling.h"
@@ -16,28 +17,6 @@ namespace render::cpu {
 namespace {
 
 constexpr double k_pi_d = 3.14159265358979323846;
-
-void gauss_legendre01(int n, std::vector<double>& x, std::vector<double>& w) {
-    x.resize(size_t(n));
-    w.resize(size_t(n));
-    for (int i = 0; i < n; ++i) {
-        double z = std::cos(k_pi_d * (i + 0.75) / (n + 0.5)), pp = 1.0;
-        for (int it = 0; it < 100; ++it) {
-            double p1 = 1.0, p2 = 0.0;
-            for (int j = 1; j <= n; ++j) {
-                const double p3 = p2;
-                p2 = p1;
-                p1 = ((2.0 * j - 1.0) * z * p2 - (j - 1.0) * p3) / j;
-            }
-            pp = n * (z * p1 - p2) / (z * z - 1.0);
-            const double z1 = z;
-            z = z1 - p1 / pp;
-            if (std::abs(z - z1) < 1e-15) break;
-        }
-        x[size_t(i)] = 0.5 * (z + 1.0);
-        w[size_t(i)] = 1.0 / ((1.0 - z * z) * pp * pp);
-    }
-}
 
 glm::vec3 terrain_dir(const TerrainSnapshot& t, float phi, float s) {
     const float c = std::sqrt(std::max(0.0f, 1.0f - s * s));
@@ -78,7 +57,7 @@ float reference_horizon_sin(const RayScene& rays, const TerrainSnapshot& t, glm:
 shared::HfSh reference_visibility_sh(const RayScene& rays, const TerrainSnapshot& t, glm::vec2 sample, int azimuths) {
     static const auto nodes = [] {
         std::pair<std::vector<double>, std::vector<double>> n;
-        gauss_legendre01(24, n.first, n.second);
+        rt::gauss_legendre(24, 0.0, 1.0, n.first, n.second);
         return n;
     }();
     std::vector<float> horizon(static_cast<size_t>(azimuths), 0.0f);

@@ -12,6 +12,7 @@
 #include "ecs/components/transform.h"
 #include "render/snapshot/frame_snapshot.h"
 #include "runtime/log.h"
+#include "runtime/quadrature.h"
 #include "runtime/settings.h"
 #include "shared/heightfield_sh.h"
 #include "shared/surface.h"
@@ -20,29 +21,6 @@ namespace render {
 namespace {
 
 bool finite3(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// Gauss–Legendre nodes and weights on [-1, 1] (Newton iteration on P_n, double precision).
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-    x.resize(size_t(n));
-    w.resize(size_t(n));
-    for (int i = 0; i < n; ++i) {
-        double z = std::cos(3.14159265358979323846 * (i + 0.75) / (n + 0.5)), pp = 1.0;
-        for (int it = 0; it < 100; ++it) {
-            double p1 = 1.0, p2 = 0.0;
-            for (int j = 1; j <= n; ++j) {
-                const double p3 = p2;
-                p2 = p1;
-                p1 = ((2.0 * j - 1.0) * z * p2 - (j - 1.0) * p3) / j;
-            }
-            pp = n * (z * p1 - p2) / (z * z - 1.0);
-            const double z1 = z;
-            z = z1 - p1 / pp;
-            if (std::abs(z - z1) < 1e-15) break;
-        }
-        x[size_t(i)] = z;
-        w[size_t(i)] = 2.0 / ((1.0 - z * z) * pp * pp);
-    }
-}
 
 using ShRgb = std::array<glm::vec3, 16>;
 
@@ -72,7 +50,7 @@ ShRgb project_uncached(const EnvironmentSnapshot& env, const glm::mat3& rot) {
         // horizon is then a node-free boundary when the terrain is upright), uniform in azimuth.
         static const auto nodes = [] {
             std::pair<std::vector<double>, std::vector<double>> n;
-            gauss_legendre(64, n.first, n.second);
+            rt::gauss_legendre(64, -1.0, 1.0, n.first, n.second);
             return n;
         }();
         const int n_phi = 128;

@@ -2,7 +2,9 @@
 // and masks that leave out silhouette pixels (where rasterisation and ray casting may see different surfaces).
 #pragma once
 #include <memory>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "render/cpu/cpu_renderer.h"
 #include "render/frame_outputs.h"
@@ -12,6 +14,15 @@
 #include "runtime/scene/scene.h"
 
 namespace test {
+
+// A stage buffer of the frame ("vpls", "lgh.lights", "shadow.slots", ...) as an array of T (whole elements).
+template <class T>
+std::vector<T> buffer_of(const render::FrameOutputs& out, const std::string& name) {
+    const render::StageBuffer& b = out.buffers.at(name);
+    std::vector<T> v(b.bytes.size() / sizeof(T));
+    if (!v.empty()) std::memcpy(v.data(), b.bytes.data(), v.size() * sizeof(T));
+    return v;
+}
 
 struct RenderSetup {
     int width = 64, height = 64;

@@ -18,34 +18,11 @@
 #include "render/snapshot/extract.h"
 #include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
+#include "runtime/cli/frame_figures.h"
 #include "runtime/metrics/image_diff.h"
 #include "runtime/scene/builtin_scenes.h"
 
 namespace {
-
-double pass_ms(const render::FrameOutputs& o, const std::string& name) {
-    double t = 0;
-    for (const auto& p : o.passes)
-        if (p.name == name) t += p.gpu_ms;
-    return t;
-}
-
-double frame_ms(const render::FrameOutputs& o) {
-    double t = 0;
-    for (const auto& p : o.passes) t += p.gpu_ms;
-    return t;
-}
-
-std::string vpl_setting(double target) { return std::to_string(static_cast<long long>(std::ceil(target / 0.62))); }
-
-// Every `stride`-th pixel of an image (x and y), as a small image.
-rt::Image subsample(const rt::Image& im, int stride) {
-    const int w = (im.width + stride - 1) / stride, h = (im.height + stride - 1) / stride;
-    rt::Image out(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) std::memcpy(out.pixel(x, y), im.pixel(x * stride, y * stride), 16);
-    return out;
-}
 
 struct SizeResult {
     double splat_ms[3] = {}, frame_ms[3] = {}, trace_ms[3] = {}, relmse[3] = {};
@@ -66,7 +43,7 @@ rt::Result<SizeResult> run_size(render::GpuRenderer& renderer, render::Extractor
         GL_TRY(s.set("lgh.alpha", "2"));
         GL_TRY(s.set("lgh.shadows", "on"));
         GL_TRY(s.set("shadow.samples", "4"));
-        GL_TRY(s.set("vpl.count", vpl_setting(vpls_target)));
+        GL_TRY(s.set("vpl.count", cli::cornell_vpl_slots(vpls_target)));
         GL_TRY(s.set("interleave", std::to_string(ns[k])));
         std::vector<double> splat, whole, trace, merge, filter, deint;
         for (int r = 0; r <= reps; ++r) {
@@ -100,12 +77,12 @@ rt::Result<SizeResult> run_size(render::GpuRenderer& renderer, render::Extractor
                 }
                 continue;
             }
-            splat.push_back(pass_ms(o, "lgh-splat"));
-            whole.push_back(frame_ms(o));
-            trace.push_back(pass_ms(o, "shadow-trace"));
-            merge.push_back(pass_ms(o, "interleave-merge"));
-            filter.push_back(pass_ms(o, "interleave-filter"));
-            deint.push_back(pass_ms(o, "interleave-gbuffer"));
+            splat.push_back(cli::pass_ms(o, "lgh-splat"));
+            whole.push_back(cli::frame_ms(o));
+            trace.push_back(cli::pass_ms(o, "shadow-trace"));
+            merge.push_back(cli::pass_ms(o, "interleave-merge"));
+            filter.push_back(cli::pass_ms(o, "interleave-filter"));
+            deint.push_back(cli::pass_ms(o, "interleave-gbuffer"));
         }
         res.splat_ms[k] = cli::median(splat);
         res.frame_ms[k] = cli::median(whole);
@@ -125,12 +102,12 @@ rt::Result<SizeResult> run_size(render::GpuRenderer& renderer, render::Extractor
     // Brute force with visibility on the same VPLs at every stride-th pixel of the same G-buffer.
     const int stride = std::max(1, int(std::lround(std::sqrt(double(w) * h / 1000.0))));
     render::cpu::GBufferImages sub;
-    sub.position = subsample(gb.position, stride);
-    sub.normal = subsample(gb.normal, stride);
-    sub.albedo = subsample(gb.albedo, stride);
-    sub.motion = subsample(gb.motion, stride);
-    sub.ids = subsample(gb.ids, stride);
-    sub.emission = subsample(gb.emission, stride);
+    sub.position = cli::every_nth_pixel(gb.position, stride);
+    sub.normal = cli::every_nth_pixel(gb.normal, stride);
+    sub.albedo = cli::every_nth_pixel(gb.albedo, stride);
+    sub.motion = cli::every_nth_pixel(gb.motion, stride);
+    sub.ids = cli::every_nth_pixel(gb.ids, stride);
+    sub.emission = cli::every_nth_pixel(gb.emission, stride);
     render::FrameSnapshot ss = snap0;
     ss.width = sub.position.width;
     ss.height = sub.position.height;
@@ -139,7 +116,7 @@ rt::Result<SizeResult> run_size(render::GpuRenderer& renderer, render::Extractor
     GL_TRY_ASSIGN(auto rays, render::cpu::RayScene::create(geometry.scene()));
     const rt::Image ir = render::cpu::cpu_ir(ss, sub, vpls, rays.get(), true);
     for (int k = 0; k < 3; ++k) {
-        GL_TRY_ASSIGN(res.relmse[k], rt::metrics::relmse(subsample(indirect[k], stride), ir));
+        GL_TRY_ASSIGN(res.relmse[k], rt::metrics::relmse(cli::every_nth_pixel(indirect[k], stride), ir));
     }
     report.rows.push_back(cli::BenchRow{{"compare", std::string("relmse vs CPU IR with visibility (same VPLs)")},
                                         {"width", double(w)},

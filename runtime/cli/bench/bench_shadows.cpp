@@ -12,6 +12,7 @@
 #include "render/snapshot/extract.h"
 #include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
+#include "runtime/cli/frame_figures.h"
 #include "runtime/metrics/image_diff.h"
 #include "runtime/scene/builtin_scenes.h"
 
@@ -36,26 +37,11 @@ struct Run {
     }
 };
 
-double pass_ms(const render::FrameOutputs& o, const std::string& name) {
-    double t = 0;
-    for (const auto& p : o.passes)
-        if (p.name == name) t += p.gpu_ms;
-    return t;
-}
-
-double frame_ms(const render::FrameOutputs& o) {
-    double t = 0;
-    for (const auto& p : o.passes) t += p.gpu_ms;
-    return t;
-}
-
 rt::Result<rt::Settings> settings(const rt::Settings& base, std::initializer_list<std::pair<const char*, std::string>> kv) {
     rt::Settings s = base;
     for (const auto& [k, v] : kv) GL_TRY(s.set(k, v));
     return s;
 }
-
-std::string vpl_setting(double target) { return std::to_string(static_cast<long long>(std::ceil(target / 0.62))); }
 
 rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
     GL_TRY_ASSIGN(auto ctx, render::vk::Context::create({}));
@@ -71,14 +57,14 @@ rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
     // Pass times for k = 1 and 4 (the LGH imported after the first frame).
     for (const char* k : {"1", "4"}) {
         GL_TRY_ASSIGN(const rt::Settings s, settings(args.settings, {{"gi", "lgh"}, {"lgh.shadows", "on"}, {"lgh.alpha", "2"},
-                                                                     {"shadow.samples", k}, {"vpl.count", vpl_setting(big)}}));
+                                                                     {"shadow.samples", k}, {"vpl.count", cli::cornell_vpl_slots(big)}}));
         std::vector<double> splat, trace, denoise;
         for (int r = 0; r <= reps; ++r) {
             GL_TRY_ASSIGN(render::FrameOutputs o, run.render(size, size, s));
             if (r == 0) continue;
-            splat.push_back(pass_ms(o, "lgh-splat"));
-            trace.push_back(pass_ms(o, "shadow-trace"));
-            denoise.push_back(pass_ms(o, "shadow-denoise"));
+            splat.push_back(cli::pass_ms(o, "lgh-splat"));
+            trace.push_back(cli::pass_ms(o, "shadow-trace"));
+            denoise.push_back(cli::pass_ms(o, "shadow-denoise"));
         }
         report.rows.push_back(cli::BenchRow{{"k", std::stod(k)},
                                             {"target_vpls", big},
@@ -95,15 +81,15 @@ rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
     double vpls = 0;
     for (int r = 0; r <= reps; ++r) {
         GL_TRY_ASSIGN(const rt::Settings s, settings(args.settings, {{"gi", "lgh"}, {"lgh.alpha", "2"}, {"shadow.samples", "4"},
-                                                                     {"vpl.count", vpl_setting(big)}, {"seed", std::to_string(100 + r)}}));
+                                                                     {"vpl.count", cli::cornell_vpl_slots(big)}, {"seed", std::to_string(100 + r)}}));
         GL_TRY_ASSIGN(render::FrameOutputs o, run.render(size, size, s));
         vpls = o.counters["vpl.count"];
-        if (r > 0) whole.push_back(frame_ms(o));
+        if (r > 0) whole.push_back(cli::frame_ms(o));
     }
     GL_TRY_ASSIGN(const rt::Settings irs, settings(args.settings, {{"gi", "ir"}, {"lgh.shadows", "on"},
-                                                                   {"vpl.count", vpl_setting(big)}, {"seed", "100"}}));
+                                                                   {"vpl.count", cli::cornell_vpl_slots(big)}, {"seed", "100"}}));
     GL_TRY_ASSIGN(render::FrameOutputs ir, run.render(ir_size, ir_size, irs));
-    const double ir_scaled = pass_ms(ir, "ir") * double(size) * size / (double(ir_size) * ir_size);
+    const double ir_scaled = cli::pass_ms(ir, "ir") * double(size) * size / (double(ir_size) * ir_size);
     report.figure("whole_frame_ms_100k", cli::median(whole));
     report.figure("ir_visibility_ms_100k_scaled", ir_scaled);
     report.figure("speedup_whole_frame_vs_ir_100k", ir_scaled / cli::median(whole));
@@ -111,7 +97,7 @@ rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
                                         {"vpls", vpls},
                                         {"size", double(size)},
                                         {"lgh_frame_ms", cli::median(whole)},
-                                        {"ir_ms_measured", pass_ms(ir, "ir")},
+                                        {"ir_ms_measured", cli::pass_ms(ir, "ir")},
                                         {"ir_size", double(ir_size)},
                                         {"ir_ms_scaled", ir_scaled}});
 
@@ -119,8 +105,8 @@ rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
     const int es = args.quick ? 32 : 128;
     for (const char* k : {"1", "4"}) {
         GL_TRY_ASSIGN(const rt::Settings ls, settings(args.settings, {{"gi", "lgh"}, {"lgh.alpha", "2"}, {"shadow.samples", k},
-                                                                      {"vpl.count", vpl_setting(1e4)}}));
-        GL_TRY_ASSIGN(const rt::Settings rs, settings(args.settings, {{"gi", "ir"}, {"vpl.count", vpl_setting(1e4)}}));
+                                                                      {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
+        GL_TRY_ASSIGN(const rt::Settings rs, settings(args.settings, {{"gi", "ir"}, {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
         GL_TRY_ASSIGN(render::FrameOutputs l, run.render(es, es, ls, {"indirect"}));
         GL_TRY_ASSIGN(render::FrameOutputs r, run.render(es, es, rs, {"indirect"}));
         GL_TRY_ASSIGN(const double e, rt::metrics::relmse(l.images.at("indirect"), r.images.at("indirect")));

@@ -13,6 +13,7 @@
 #include "render/snapshot/extract.h"
 #include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
+#include "runtime/cli/frame_figures.h"
 #include "runtime/metrics/image_diff.h"
 #include "runtime/scene/builtin_scenes.h"
 
@@ -72,8 +73,6 @@ rt::Settings with(std::initializer_list<std::pair<const char*, std::string>> kv)
     return s;
 }
 
-std::string vpl_setting(double target) { return std::to_string(static_cast<long long>(std::ceil(target / 0.62))); }
-
 rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
     GL_TRY_ASSIGN(auto ctx, render::vk::Context::create({}));
     report.device = ctx->info().describe();
@@ -97,7 +96,7 @@ rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
         for (size_t si = 0; si < sizes.size(); ++si) {
             const auto [w, h] = sizes[si];
             for (const std::string alpha : {"1", "2"}) {
-                const rt::Settings s = with({{"vpl.count", vpl_setting(target)}, {"lgh.alpha", alpha}});
+                const rt::Settings s = with({{"vpl.count", cli::cornell_vpl_slots(target)}, {"lgh.alpha", alpha}});
                 GL_TRY_ASSIGN(Frame counted, run.frame(w, h, s, "lgh-splat", true));
                 GL_TRY_ASSIGN(const double ms, run.median_ms(w, h, s, "lgh-splat", reps));
                 auto c = [&](const char* k) { return counted.out.counters[k]; };
@@ -132,7 +131,7 @@ rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
     // Unshadowed LGH (alpha 2) against the unshadowed VPL sum on the same VPLs.
     const double ir_target = args.quick ? 1e4 : 1e5;
     const auto [w, h] = sizes.front();
-    const rt::Settings lgh2 = with({{"vpl.count", vpl_setting(ir_target)}, {"lgh.alpha", "2"}});
+    const rt::Settings lgh2 = with({{"vpl.count", cli::cornell_vpl_slots(ir_target)}, {"lgh.alpha", "2"}});
     rt::Settings ir = lgh2;
     GL_TRY(ir.set("gi", "ir"));
     GL_TRY_ASSIGN(Frame lf, run.frame(w, h, lgh2, "lgh-splat", false, {"indirect"}));
@@ -151,7 +150,7 @@ rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
                                         {"relmse", e}});
     if (!args.quick) {
         // 1M: LGH at 640x360 against the sum timed on 64x36 and scaled by the pixels (x100).
-        const rt::Settings l1m = with({{"vpl.count", vpl_setting(1e6)}, {"lgh.alpha", "1"}});
+        const rt::Settings l1m = with({{"vpl.count", cli::cornell_vpl_slots(1e6)}, {"lgh.alpha", "1"}});
         rt::Settings i1m = l1m;
         GL_TRY(i1m.set("gi", "ir"));
         GL_TRY_ASSIGN(const double l_ms, run.median_ms(640, 360, l1m, "lgh-splat", reps));

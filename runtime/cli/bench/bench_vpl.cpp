@@ -8,6 +8,7 @@
 #include "render/snapshot/extract.h"
 #include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
+#include "runtime/cli/frame_figures.h"
 #include "runtime/scene/builtin_scenes.h"
 
 namespace {
@@ -31,7 +32,7 @@ rt::Status bench_vpl(const cli::BenchArgs& args, cli::BenchReport& report) {
             req.overrides = args.settings;
             GL_TRY(req.overrides.set("gi", "lgh"));
             GL_TRY(req.overrides.set("lgh.shadows", "off"));
-            GL_TRY(req.overrides.set("vpl.count", std::to_string(static_cast<long long>(std::ceil(target / 0.62)))));
+            GL_TRY(req.overrides.set("vpl.count", cli::cornell_vpl_slots(target)));
             GL_TRY(req.overrides.set("seed", std::to_string(seed++)));
             GL_TRY_ASSIGN(render::FrameSnapshot snap, ex.extract(scene, req));
             GL_TRY_ASSIGN(render::FrameOutputs out, renderer->render(snap, {}));

@@ -1,4 +1,5 @@
 #include "runtime/cli/report/error_vs_time.h"
+#include "runtime/cli/frame_figures.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,13 +44,6 @@ std::vector<shared::Vpl> vpls_of(const render::FrameOutputs& o) {
     std::vector<shared::Vpl> v(b.count);
     if (!v.empty()) std::memcpy(v.data(), b.bytes.data(), v.size() * sizeof(shared::Vpl));
     return v;
-}
-
-rt::Image every_nth(const rt::Image& im, int s) {
-    rt::Image out((im.width + s - 1) / s, (im.height + s - 1) / s);
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x) std::memcpy(out.pixel(x, y), im.pixel(x * s, y * s), 4 * sizeof(float));
-    return out;
 }
 
 // Best (lowest) relmse among rows of `method` with time <= budget; < 0 when none fits.
@@ -140,9 +134,9 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
             const int stride = std::max(1, int(std::ceil(std::sqrt(rays / opt.ir_rays_budget))));
             if (!ir_same_vpls.count(key)) {
                 render::cpu::GBufferImages g;
-                g.position = every_nth(o.images.at("gbuffer.position"), stride);
-                g.normal = every_nth(o.images.at("gbuffer.normal"), stride);
-                g.albedo = every_nth(o.images.at("gbuffer.albedo"), stride);
+                g.position = cli::every_nth_pixel(o.images.at("gbuffer.position"), stride);
+                g.normal = cli::every_nth_pixel(o.images.at("gbuffer.normal"), stride);
+                g.albedo = cli::every_nth_pixel(o.images.at("gbuffer.albedo"), stride);
                 render::FrameSnapshot sub = snap;
                 sub.width = g.position.width;
                 sub.height = g.position.height;
@@ -156,7 +150,7 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
                 ir_same_vpls[key] = {render::cpu::cpu_ir(sub, g, vpls, cpu.rays(), true), stride};
             }
             const auto& [ir_img, ir_stride] = ir_same_vpls[key];
-            GL_TRY_ASSIGN(const double e, rt::metrics::relmse(every_nth(o.images.at("indirect"), ir_stride), ir_img));
+            GL_TRY_ASSIGN(const double e, rt::metrics::relmse(cli::every_nth_pixel(o.images.at("indirect"), ir_stride), ir_img));
             row.lgh_relmse = e;
             row.lgh_stride = ir_stride;
         }

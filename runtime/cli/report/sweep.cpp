@@ -5,13 +5,11 @@
 #include <cmath>
 #include <fstream>
 
+#include "runtime/cli/frame_figures.h"
 #include "runtime/settings.h"
 
 namespace cli::report {
 namespace {
-
-// vpl.count asks for light-path slots; cornell fills about 62 % of them (gridlight bench vpl).
-std::string slots_for(double vpls) { return std::to_string(static_cast<long long>(std::ceil(vpls / 0.62))); }
 
 std::string vpl_label(double v) {
     return v >= 1e6 ? std::to_string(int(v / 1e6)) + "M" : std::to_string(int(v / 1e3)) + "K";
@@ -25,9 +23,9 @@ std::vector<SweepConfig> default_sweep() {
         for (const char* alpha : {"1", "2"})
             for (const char* k : {"1", "4"})
                 s.push_back({rt::str("lgh ", vpl_label(vpls), " a", alpha, " k", k), "lgh",
-                             {{"vpl.count", slots_for(vpls)}, {"lgh.alpha", alpha}, {"shadow.samples", k}}});
+                             {{"vpl.count", cli::cornell_vpl_slots(vpls)}, {"lgh.alpha", alpha}, {"shadow.samples", k}}});
     for (double vpls : {1e3, 3e3, 1e4})
-        s.push_back({rt::str("ir ", vpl_label(vpls)), "ir", {{"vpl.count", slots_for(vpls)}}});
+        s.push_back({rt::str("ir ", vpl_label(vpls)), "ir", {{"vpl.count", cli::cornell_vpl_slots(vpls)}}});
     return s;
 }
 

@@ -23,13 +23,7 @@ namespace {
 
 using test::GpuTest;
 
-template <class T>
-std::vector<T> buffer_of(const render::FrameOutputs& out, const std::string& name) {
-    const render::StageBuffer& b = out.buffers.at(name);
-    std::vector<T> v(b.bytes.size() / sizeof(T));
-    if (!v.empty()) std::memcpy(v.data(), b.bytes.data(), v.size() * sizeof(T));
-    return v;
-}
+using test::buffer_of;
 
 rt::Settings settings(const std::string& n, bool shadows, const std::string& vpls = "16130") {
     rt::Settings s;

@@ -20,13 +20,7 @@ namespace {
 
 using test::GpuTest;
 
-template <class T>
-std::vector<T> buffer_of(const render::FrameOutputs& out, const std::string& name) {
-    const render::StageBuffer& b = out.buffers.at(name);
-    std::vector<T> v(b.count);
-    if (!v.empty()) std::memcpy(v.data(), b.bytes.data(), v.size() * sizeof(T));
-    return v;
-}
+using test::buffer_of;
 
 rt::Settings lgh_settings(const std::string& vpls, const std::string& alpha, const std::string& min_level) {
     rt::Settings s;

@@ -110,4 +110,21 @@ TEST(Cli, HelpOnEverySubcommand) {
     }
 }
 
+// gridlight report error-vs-time rejects a bad sweep file before rendering anything, naming file, config and field.
+TEST(Cli, ReportRejectsABadSweepFile) {
+    const std::string dir = test::temp_dir();
+    const std::string bad_method = write_file(dir, "sweep1.json",
+        R"({"configs": [{"name": "a", "method": "lgh"}, {"name": "b", "method": "raytrace"}]})");
+    expect_failure(run("report error-vs-time --sweep " + bad_method + " --out " + dir + "/r1"), 1,
+                   {"sweep1.json", "configs[1]", "method", "raytrace"});
+    const std::string bad_setting = write_file(dir, "sweep2.json",
+        R"({"configs": [{"name": "a", "method": "lgh", "settings": {"lgh.alpha": 100}}]})");
+    expect_failure(run("report error-vs-time --sweep " + bad_setting + " --out " + dir + "/r2"), 1,
+                   {"sweep2.json", "configs[0]", "lgh.alpha"});
+    expect_failure(run("report error-vs-time --sweep " + write_file(dir, "sweep3.json", "{\"configs\": 3}")), 1,
+                   {"sweep3.json", "configs"});
+    expect_failure(run("report nonsense"), 2, {"nonsense"});
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r1/results.csv"));
+}
+
 }  // namespace
