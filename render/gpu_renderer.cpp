@@ -109,9 +109,7 @@ struct GpuRenderer::Impl {
     // storage holds none; otherwise imported as the last build left it.
     rt::Result<lgh::LghHandles> lgh_for(graph::FrameGraph& g, passes::PassEnv& env, const passes::VplHandles& v,
                                         const lgh::LghParams& params) {
-        const bool same_params = params.mode == lgh_params.mode && params.accumulation == lgh_params.accumulation &&
-                                 params.min_root_size == lgh_params.min_root_size && params.chunk == lgh_params.chunk;
-        if (!v.generated && lgh_storage.built() && same_params && lgh_storage.capacity().vpls >= v.capacity)
+        if (!v.generated && lgh_storage.built() && params == lgh_params && lgh_storage.capacity().vpls >= v.capacity)
             return lgh::import_lgh(g, lgh_storage);
         if (!lgh_storage.header() || lgh_storage.capacity().vpls < v.capacity ||
             lgh_storage.capacity().accumulation != params.accumulation)

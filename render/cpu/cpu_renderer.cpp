@@ -137,9 +137,8 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             out.counters["lgh.levels"] = header.levels;
             out.counters["lgh.lights"] = double(lights->size());
             StageClock c(out, "lgh-splat");
-            const float eps = float(snap.settings.real("lgh.epsilon")) * snap.scene_radius;
-            const shared::SplatParams sp = splat_params(header, float(snap.settings.real("lgh.alpha")),
-                                                        uint32_t(snap.settings.integer("lgh.min_level")), eps);
+            const passes::SplatOptions so = passes::splat_options(snap);   // the GPU's settings, read once
+            const shared::SplatParams sp = splat_params(header, so.alpha, so.min_level, so.eps);
             // Interleaved sampling (n > 1): splat, selection and shadow rays on the de-interleaved G-buffer, then
             // re-interleaved and filtered, as on the GPU.
             const shared::InterleaveLayout il = shared::interleave_layout(
@@ -154,12 +153,8 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
                 indirect = cpu_reinterleave(indirect, il);
                 if (request.want("interleave.splat")) out.images["interleave.splat"] = indirect;
             }
-            if (snap.settings.boolean("lgh.shadows")) {
-                shared::ShadowParams shp{};
-                shp.samples = uint32_t(snap.settings.integer("shadow.samples"));
-                shp.min_level = uint32_t(snap.settings.integer("shadow.min_level"));
-                shp.jitter = float(snap.settings.real("shadow.jitter"));
-                shp.frame_seed = shared::shadow_frame_seed(snap.seed, uint32_t(snap.frame));
+            if (so.shadow_samples > 0) {   // lgh.shadows
+                const shared::ShadowParams shp = passes::shadow_params(so);
                 StageClock cs(out, "shadow");
                 const ShadowSelection sel = cpu_shadow_select(sg, *lights, sp, shp, ilp);
                 ShadowTrace su = cpu_shadow_trace(sg, *lights, sel, sp, shp, *rays_, snap.ray_epsilon, ilp);

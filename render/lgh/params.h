@@ -37,6 +37,7 @@ struct LghParams {
     // invocation stay far below llvmpipe's 65,535, and float sums stay short (each chunk's rounding error grows
     // with its length; the chunks are then added).
     uint32_t chunk = 1024;
+    friend bool operator==(const LghParams&, const LghParams&) = default;
 };
 
 // H's floor for a scene of bounding-sphere radius R: 1e-3 R (and at least 1e-6).

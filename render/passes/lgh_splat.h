@@ -9,6 +9,7 @@
 #include "render/passes/pass_env.h"
 #include "render/passes/vpl.h"
 #include "runtime/image.h"
+#include "shared/lgh_shadow.h"
 #include "shared/lgh_splat.h"
 
 namespace render::passes {
@@ -43,6 +44,11 @@ struct SplatPush {
 };
 // `width` x `height`: the screen (the graph's output size).
 SplatPush splat_push(const SplatOptions& o, uint32_t width, uint32_t height);
+
+// The shadow-sample parameters of shaders/shared/lgh_shadow.h (the GPU's push constants carry the same values).
+inline shared::ShadowParams shadow_params(const SplatOptions& o) {
+    return shared::ShadowParams{o.shadow_samples, o.shadow_min_level, o.shadow_jitter, o.frame_seed};
+}
 
 SplatOptions splat_options(const FrameSnapshot& snap);
 

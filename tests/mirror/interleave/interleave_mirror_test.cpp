@@ -161,7 +161,7 @@ TEST_P(InterleaveStages, MatchTheMirrorStageByStage) {
     EXPECT_LE(e_splat, 1e-6);
 
     // Selection: the same winners per de-interleaved pixel and sub-sample.
-    const shared::ShadowParams shp{so.shadow_samples, so.shadow_min_level, so.shadow_jitter, so.frame_seed};
+    const shared::ShadowParams shp = render::passes::shadow_params(so);
     const render::cpu::ShadowSelection sel = render::cpu::cpu_shadow_select(tg, lights, sp, shp, &il);
     const auto slots = buffer_of<uint64_t>(o, "shadow.slots");
     ASSERT_EQ(slots.size(), sel.slots.size());

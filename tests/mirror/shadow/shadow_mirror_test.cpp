@@ -82,7 +82,7 @@ TEST_F(GpuTest, ShadowStagesMatchTheMirrorStageByStage) {
     const render::cpu::GBufferImages gb = gbuffer_of(o);
     const render::passes::SplatOptions so = render::passes::splat_options(f.snap);
     const shared::SplatParams sp = render::cpu::splat_params(header, so.alpha, so.min_level, so.eps);
-    const shared::ShadowParams shp{so.shadow_samples, so.shadow_min_level, so.shadow_jitter, so.frame_seed};
+    const shared::ShadowParams shp = render::passes::shadow_params(so);
     ASSERT_EQ(shp.samples, 4u);
 
     // Selection: the same winner (key and light) per sub-sample; Σf to float rounding.
