@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-bounds, step 1: each workgroup reduces a block of VPLs to (min position, valid count) and (max position,
 // largest flux component) of its valid VPLs (lgh_vpl_valid); params.comp reduces the blocks.
+layout(local_size_x = 256) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 256) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t vpls;        // Vpl[capacity]
     uint64_t count;       // the count word

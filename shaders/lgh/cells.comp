@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-cells, step 1: in the sorted keys, flags the first VPL of every run (one run per occupied level-1 cell)
 // and sets that cell's occupancy bit (one atomic per occupied cell). flags[n] = 0 ends the scanned range.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t keys;       // sorted
     uint64_t bits;

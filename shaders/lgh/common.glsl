@@ -1,7 +1,11 @@
 // Shared by the LGH build shaders: extensions, buffer-reference types and the header binding. Every array is
 // reached through a 64-bit device address from the push constants (buffer references), so per-VPL arrays of
 // 10M VPLs (480 MB) are not bound by maxStorageBufferRange (128 MiB on lavapipe); the header is binding 0.
-// Include it first, right after #version.
+// Include it first, right after #version and the shader's `layout(local_size_x = ...) in;`: the workgroup
+// size must be declared BEFORE this file, because glslang folds gl_WorkGroupSize to (1, 1, 1) in any function
+// parsed before the declaration, so linear_invocation_index() (shared/dispatch.glsl) would drop the factor 64
+// on the y row of a folded dispatch and skip every element past 65 x 65,535 (> 4.26M VPLs; the 10M build's
+// "heavy-cell queue overflowed"; tests/unit/lgh/lgh_large_test.cpp builds past that size).
 #ifndef LGH_COMMON_GLSL
 #define LGH_COMMON_GLSL
 #extension GL_GOOGLE_include_directive : require

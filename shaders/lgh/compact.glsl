@@ -1,9 +1,9 @@
 // lgh-compact: MODE 0 flags the stored vertices that become grid lights (weight > 0 and some intensity);
 // after an exclusive scan of the flags, MODE 1 writes their GridLights, all levels into one instance buffer
 // in storage order (level by level, x fastest within a level).
+layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t keys;
     uint64_t sums;

@@ -3,9 +3,9 @@
 // lgh-cells, step 2: occupancy of level `level`, word by word, without atomics. Level 1: a vertex is occupied
 // when one of its 8 cells is. Level l > 1: coarse vertex V is occupied when a fine vertex 2V + k,
 // k in {-1,0,1}^3, is (exactly where the restriction weights are non-zero).
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint level;

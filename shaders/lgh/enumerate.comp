@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-cells, step 5: the key (packed grid coordinates) of every stored vertex, in storage order: levels 1..L,
 // each in bitmap order (x fastest), so a vertex's storage index is its rank.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint64_t ranks;

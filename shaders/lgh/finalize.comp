@@ -3,9 +3,9 @@
 // lgh-cells, step 3 (after the ranks): occupied cells, each level's stored-vertex range (clamped to the
 // storage capacity; the overflow is flagged) and the indirect dispatch arguments of the per-level passes.
 #define LGH_HEADER_WRITE
+layout(local_size_x = 1) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 1) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t ranks;
     uint64_t args;       // uvec3 per level (64-wide groups), then one for all vertices

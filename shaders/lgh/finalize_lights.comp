@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-compact, last step: each level's range in the instance buffer and the total.
 #define LGH_HEADER_WRITE
+layout(local_size_x = 1) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 1) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t prefix;
 } pc;

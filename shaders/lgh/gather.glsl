@@ -2,9 +2,9 @@
 // neighbours 2V + k of level l-1 with the restriction weights and re-centring of lgh_restrict (in fixed point,
 // lgh_fixed_restrict). Applied level after level this is exactly the gather from level 1 with the level-l
 // hat weights w_V(u) (= scattering every VPL into level l); 27 reads a vertex, 27 loop iterations.
+layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint64_t ranks;

@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-level1: indirect dispatch arguments. WHICH 0 (before the heavy-cell queue): one invocation per run
 // (slot 12) and 8 per run of each parity class (slots 13..20); WHICH 1 (after it): 8 per heavy chunk (slot 11).
+layout(local_size_x = 1) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 1) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t args;
     uint64_t class_first;

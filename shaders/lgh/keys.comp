@@ -3,10 +3,10 @@
 // lgh-sort, step 1: the level-1 cell key of every VPL slot (`sentinel`, sorted last, for slots past the count
 // and invalid VPLs); the first radix pass takes the slot itself as the value. With MARK (the scatter-all baseline, which does not
 // sort) it sets the cell's occupancy bit instead.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
 layout(constant_id = 0) const uint MARK = 0u;
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t vpls;
     uint64_t keys;       // uint[capacity]

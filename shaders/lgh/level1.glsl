@@ -8,9 +8,9 @@
 // queues it), its records are summed `chunk` at a time into partials per corner (MODE 2), and its class pass
 // adds the partials in chunk order. The first class to reach a vertex stores instead of adding (no clear pass:
 // a vertex is 0 + c_0 + ... in the mirror's order either way).
+layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint64_t ranks;

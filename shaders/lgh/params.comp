@@ -3,9 +3,9 @@
 // lgh-bounds, step 2: reduces the block partials of bounds.comp and writes the header (lgh_init_header: L from
 // the valid count, H, origin, spacings, bitmap layout, fixed-point exponents).
 #define LGH_HEADER_WRITE
+layout(local_size_x = 256) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 256) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t count;
     uint64_t partials;

@@ -3,9 +3,9 @@
 // lgh-sort, last step: every valid VPL, prepared for the level-1 accumulation (position inside its level-1
 // cell, flux, normal), written to its sorted position (dest, the inverse permutation of the sort). VPLs are
 // read in their own order.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t vpls;
     uint64_t dest;

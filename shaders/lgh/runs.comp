@@ -3,9 +3,9 @@
 // lgh-cells, step 4 (after the scan of the run flags): the run list in sorted order, runs[r] = first sorted
 // index of run r and runs[cells] = the valid VPLs; class_first[p] = first run of parity class p (runs of a
 // class are contiguous: the keys are parity-major), class_first[8] = cells.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t keys;
     uint64_t scan;       // exclusive scan of the run flags, n + 1 entries

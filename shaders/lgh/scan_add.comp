@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Exclusive prefix sum, step 2: adds each block's scanned offset to its 2048 values.
+layout(local_size_x = 256) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 256) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t dst;
     uint64_t offsets;

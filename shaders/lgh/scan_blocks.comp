@@ -3,10 +3,10 @@
 // Exclusive prefix sum, step 1: each workgroup scans a block of 2048 values (8 consecutive per invocation,
 // subgroup scans, then the subgroup totals) into dst and writes the block's total to sums[block].
 // POPCOUNT scans the set bits of bitmap words instead of the values.
+layout(local_size_x = 256) in;
 #include "lgh/common.glsl"
 
 layout(constant_id = 0) const uint POPCOUNT = 0u;
-layout(local_size_x = 256) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t src;
     uint64_t dst;

@@ -1,9 +1,9 @@
 // lgh-scatter-all-<l>: the baseline the gather is measured against (the paper's "scatter VPLs to all levels"):
 // every VPL adds its contribution to the 8 corners of its level-l cell with the device's native atomics
 // (float: VK_EXT_shader_atomic_float atomicAdd; fixed point: 64-bit integer atomicAdd) into the same storage.
+layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t vpls;
     uint64_t bits;

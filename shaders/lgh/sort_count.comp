@@ -3,10 +3,10 @@
 // lgh-sort, radix pass step 1: per tile of `tile` keys, the count of every digit (digit-major: counts[d * tiles
 // + t], so an exclusive scan gives each (digit, tile) its first output slot). One subgroup-sized workgroup per
 // tile; each lane counts its own contiguous sub-range into its own shared histogram (no atomics).
+layout(local_size_x = 8) in;
 #include "lgh/common.glsl"
 
 layout(constant_id = 0) const uint MAX_BINS = 256u;   // shared memory: 8 x MAX_BINS x 4 bytes
-layout(local_size_x = 8) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t keys;
     uint64_t counts;

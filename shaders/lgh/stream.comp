@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Benchmark reference (bench lgh-build): reads every VPL once and writes one float per VPL.
+layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 
-layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t vpls;
     uint64_t out_;

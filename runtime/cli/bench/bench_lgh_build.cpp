@@ -232,9 +232,8 @@ rt::Status bench_lgh_build(const cli::BenchArgs& args, cli::BenchReport& report)
         }
         report.notes.push_back("10M: computed from lgh_storage_bytes + lgh_scratch_bytes (the VPL buffer itself, "
                                "48 B a VPL, is L1's and not counted); a 10M build is not run by default: `--set "
-                               "vpl.count=10000000` runs one (about 8 minutes here), and it currently stops at the "
-                               "build's heavy-cell consistency check (a run length wraps around: the level-1 runs are "
-                               "inconsistent at 10M; open bug)");
+                               "vpl.count=10000000` runs one (tens of seconds a build here; its rows give the "
+                               "measured storage and scratch bytes per VPL)");
     }
     report.notes.push_back("deterministic option: lgh.deterministic=off by default (float raw sums, already "
                            "bit-identical from build to build because the gather uses no atomics and a fixed "

@@ -7,3 +7,7 @@ gridlight_add_test(lgh_gpu_tests
   LIBS gridlight::gpu_test_support
   LABELS "unit;gpu"
   TIMEOUT 900)
+gridlight_add_test(lgh_large_tests
+  SOURCES lgh_large_test.cpp lgh_check.cpp
+  LIBS gridlight::gpu_test_support
+  LABELS "unit;gpu")

@@ -51,8 +51,10 @@ TEST_F(GpuTest, ComputeDispatchGivesTheKnownResult) {
 }
 
 TEST_F(GpuTest, LinearDispatchCoversMoreThanTheWorkgroupCountLimit) {
-    // 65535 workgroups of 64 threads are 4,194,240 threads: one more group forces the 2D fold.
-    const size_t n = 65535ull * 64 + 1000;
+    // 65535 workgroups of 64 threads are 4,194,240 threads: more forces the 2D fold. Three rows of it, so that a
+    // shader that computed the linear index with a wrong workgroup size (rows overlapping instead of following each
+    // other: threads past 65 x 65535 never run) fails here.
+    const size_t n = 65535ull * 64 * 2 + 1000;
     std::vector<float> a(n), b(n, 1.0f);
     for (size_t i = 0; i < n; ++i) a[i] = static_cast<float>(i % 4096);
     auto r = run_add(ctx(), a, b, 2.0f);
