@@ -23,6 +23,7 @@
 #include "render/passes/pass_env.h"
 #include "render/passes/pipeline_cache.h"
 #include "render/passes/post.h"
+#include "render/passes/temporal.h"
 #include "render/scene_geometry.h"
 #include "render/vk/buffer.h"
 #include "render/vk/context.h"
@@ -44,6 +45,13 @@ rt::Image to_image(const std::vector<uint8_t>& bytes, VkFormat format, uint32_t 
     const size_t n = size_t(w) * h;
     switch (format) {
     case VK_FORMAT_R32G32B32A32_SFLOAT: std::memcpy(im.rgba.data(), bytes.data(), n * 16); break;
+    case VK_FORMAT_R32G32B32A32_UINT:   // as numbers (bit patterns of floats stay meaningless here)
+        for (size_t i = 0; i < n * 4; ++i) {
+            uint32_t v;
+            std::memcpy(&v, bytes.data() + i * 4, 4);
+            im.rgba[i] = float(v);
+        }
+        break;
     case VK_FORMAT_R32G32_UINT:
         for (size_t i = 0; i < n; ++i) {
             uint32_t v[2];
@@ -84,6 +92,7 @@ struct GpuRenderer::Impl {
     lgh::LghStorage lgh_storage;
     lgh::LghParams lgh_params;          // of the hierarchy in lgh_storage
     passes::HeightfieldCache terrain;   // height-field GI state across frames (issue H1)
+    passes::TemporalHistory temporal;   // the temporal filter's history (issue L6)
 
     explicit Impl(vk::Context& c) : ctx(c), pipelines(c), backend(c), scene(c) {}
 
@@ -133,6 +142,7 @@ struct GpuRenderer::Impl {
         lgh::LghParams lgh_params;
         std::optional<graph::BufferHandle> shadow_slots;   // "shadow.slots": uint64 per pixel and sub-sample
         uint32_t shadow_samples = 0;
+        bool temporal = false;   // the temporal pass runs (its history is written)
     };
     rt::Result<Frame> build(graph::FrameGraph& g, const FrameSnapshot& snap) {
         passes::PassEnv env{ctx, pipelines, snap, scene, &bvh, geometry.scene().width(), {}};
@@ -235,6 +245,21 @@ struct GpuRenderer::Impl {
                 if (su) {
                     f.images["shadow.s"] = su->s;
                     f.images["shadow.u"] = su->u;
+                }
+                // Temporal filtering of S and U (screen space, after the interleave filter, before the denoise).
+                const passes::TemporalOptions to = passes::temporal_options(snap);
+                if (su && to.enabled) {
+                    // Lights changed: the hierarchy was rebuilt because an emitter changed (not only the geometry).
+                    const bool lights_changed = f.lgh->rebuilt && snap.changed.emitters;
+                    GL_TRY_ASSIGN(const passes::TemporalImages ti,
+                                  passes::add_temporal(g, env, gb, unshadowed, *su, temporal, to, lights_changed));
+                    su = passes::ShadowImages{ti.s, ti.u};
+                    f.images["temporal.s"] = ti.s;
+                    f.images["temporal.u"] = ti.u;
+                    f.images["temporal.state"] = ti.state;
+                    f.temporal = true;
+                }
+                if (su) {
                     GL_TRY_ASSIGN(indirect, passes::add_shadow_denoise(g, env, gb, unshadowed, *su));
                 }
                 f.images["indirect"] = indirect;
@@ -308,7 +333,8 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     // debug.nonfinite: every stage output is kept and scanned after the frame.
     const bool scan = snap.settings.boolean("debug.nonfinite");
     if (scan)
-        for (const auto& [name, h] : f.images) g.export_resource(h);
+        for (const auto& [name, h] : f.images)
+            if (name.rfind("temporal.", 0) != 0) g.export_resource(h);
     g.export_resource(f.images.at("final"));
     g.export_resource(f.counters);
     if (f.vpls) g.export_resource(f.vpls->count);
@@ -325,10 +351,11 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         auto it = f.images.find(name);
         if (it == f.images.end())
             return rt::Error{rt::str("stage output '", name, "' does not exist in this frame")};
-        g.export_resource(it->second);
+        if (name.rfind("temporal.", 0) != 0) g.export_resource(it->second);   // the history is read from its owner
     }
     GL_TRY(g.compile());
     GL_TRY_ASSIGN(graph::ExecuteResult ex, m.backend.execute(g));
+    m.temporal.end_frame(g, f.temporal);
 
     FrameOutputs out;
     out.plan = g.plan().dump();
@@ -336,6 +363,13 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     for (const auto& t : ex.timings) out.passes.push_back({t.name, t.gpu_ms});
     out.timing_source = ex.timing_source;
     auto fetch = [&](graph::ImageHandle h) -> rt::Result<rt::Image> {
+        for (const char* t : {"temporal.s", "temporal.u", "temporal.state"}) {   // imported history images
+            auto it = f.images.find(t);
+            if (it == f.images.end() || it->second.index != h.index) continue;
+            VkFormat format{};
+            GL_TRY_ASSIGN(auto bytes, m.temporal.download(m.ctx, t, format));
+            return to_image(bytes, format, uint32_t(snap.width), uint32_t(snap.height));
+        }
         GL_TRY_ASSIGN(auto bytes, m.backend.download(g, h));
         const graph::PlanResource& r = g.plan().resources[h.index];
         return to_image(bytes, r.key.format, r.key.width, r.key.height);
@@ -400,6 +434,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             m.lgh_params = f.lgh_params;
             GL_TRY_ASSIGN(const bool refit, m.lgh_storage.fit(m.ctx, hdr));
             lgh_overflowed = refit && hdr.overflow;
+            if (lgh_overflowed) m.temporal.invalidate();   // this frame is rendered again: its history is not last frame's
         } else {
             out.imported.push_back("lgh");
         }

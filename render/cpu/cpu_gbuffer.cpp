@@ -47,6 +47,7 @@ GBufferImages cpu_gbuffer(const FrameSnapshot& snap, const RayScene& rays) {
             mv[0] = prev.x - (float(x) + 0.5f);
             mv[1] = prev.y - (float(y) + 0.5f);
             mv[2] = s.t * glm::length(d);
+            mv[3] = shared::view_depth(cam.prev_view_proj, s.prev_position);
         }
     });
     return g;

@@ -7,8 +7,10 @@
 #include "render/cpu/cpu_interleave.h"
 #include "render/cpu/cpu_lgh_shadow.h"
 #include "render/cpu/cpu_lgh_splat.h"
+#include "render/cpu/cpu_temporal.h"
 #include "render/passes/interleave.h"
 #include "render/passes/lgh_shadow.h"
+#include "render/passes/temporal.h"
 #include "render/cpu/heightfield_cpu.h"
 #include "render/cpu/lgh_build.h"
 #include "render/cpu/path_tracer.h"
@@ -85,6 +87,8 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
     const std::string gi = snap.gi();
     rt::Image indirect, unshadowed;
     const std::vector<shared::Vpl>* vpls = inputs.vpls;
+    bool vpls_regenerated = false;   // the lights changed: the mirror of the GPU's LGH rebuild
+    bool temporal_ran = false;
     if ((gi == "ir" || gi == "lgh" || inputs.vpls) && !snap.emitters.empty()) {
         if (!vpls) {
             StageClock c(out, "vpl-generate");
@@ -93,6 +97,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
                 vpl_count_setting_ != count_setting || vpl_seed_ != seed) {
                 GL_TRY_ASSIGN(VplPlan plan, plan_vpl_paths(snap));
                 vpls_ = cpu_generate_vpls(snap, plan, *rays_, &vpl_overflow_);
+                vpls_regenerated = true;
                 vpl_geometry_ = snap.geometry_version;
                 vpl_emitters_ = snap.emitter_version;
                 vpl_count_setting_ = count_setting;
@@ -168,6 +173,20 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
                     su.u = std::move(f[2]);
                 }
                 unshadowed = indirect;
+                if (request.want("shadow.s")) out.images["shadow.s"] = su.s;
+                if (request.want("shadow.u")) out.images["shadow.u"] = su.u;
+                const passes::TemporalOptions to = passes::temporal_options(snap);
+                if (to.enabled) {
+                    StageClock ct(out, "temporal");
+                    if (!temporal_) temporal_ = std::make_unique<TemporalHistoryCpu>();
+                    shared::TemporalParams tp = to.params;
+                    tp.lights_changed = vpls_regenerated && snap.changed.emitters ? 1u : 0u;
+                    cpu_temporal(*g, snap.camera.view_proj, indirect, su, *temporal_, tp);
+                    if (request.want("temporal.s")) out.images["temporal.s"] = su.s;
+                    if (request.want("temporal.u")) out.images["temporal.u"] = su.u;
+                    if (request.want("temporal.state")) out.images["temporal.state"] = temporal_->state;
+                    temporal_ran = true;
+                }
                 indirect = cpu_shadow_denoise(*g, unshadowed, su, passes::k_shadow_denoise_steps);
             } else if (tiled) {
                 indirect = std::move(cpu_interleave_filter(*g, {&indirect}, fo.depth_threshold, fo.normal_threshold)[0]);
@@ -175,6 +194,8 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             terms.push_back(&indirect);
         }
     }
+
+    if (!temporal_ran && temporal_) temporal_->valid = false;   // a frame without the filter: the next starts again
 
     HeightfieldCpu terrain;  // height-field GI on terrain pixels (issue H1); zero images without terrain
     if (!snap.terrains.empty()) {

@@ -31,6 +31,8 @@ struct StageInputs {
     const std::vector<shared::GridLight>* lgh_lights = nullptr;
 };
 
+struct TemporalHistoryCpu;
+
 class CpuRenderer {
 public:
     CpuRenderer();
@@ -50,6 +52,7 @@ private:
     uint32_t vpl_overflow_ = 0;
     uint64_t vpl_geometry_ = ~0ull, vpl_emitters_ = ~0ull;
     long long vpl_count_setting_ = -1, vpl_seed_ = -1;
+    std::unique_ptr<TemporalHistoryCpu> temporal_;   // the temporal filter's history (render/cpu/cpu_temporal.h)
 };
 
 // The CPU stages, usable on their own (tests, the error report).

@@ -12,7 +12,8 @@ struct GBuffer {
     ImageHandle normal;    // "gbuffer.normal"    RGBA32F: shading normal facing the camera
     ImageHandle albedo;    // "gbuffer.albedo"    RGBA32F
     ImageHandle emission;  // "gbuffer.emission"  RGBA32F: emitted radiance
-    ImageHandle motion;    // "gbuffer.motion"    RGBA32F: xy = previous pixel - pixel, z = distance to camera
+    ImageHandle motion;    // "gbuffer.motion"    RGBA32F: xy = previous pixel - pixel, z = distance to camera,
+                           //                     w = view depth last frame (shared::view_depth)
 };
 
 rt::Result<GBuffer> add_gbuffer(graph::FrameGraph& g, PassEnv& env);

@@ -23,7 +23,7 @@ layout(set = 0, binding = 11, rgba32f) uniform writeonly image2D out_position;  
 layout(set = 0, binding = 12, rgba32f) uniform writeonly image2D out_normal;     // shading normal, w = 0
 layout(set = 0, binding = 13, rgba32f) uniform writeonly image2D out_albedo;     // rgb, a = 1
 layout(set = 0, binding = 14, rgba32f) uniform writeonly image2D out_emission;   // rgb radiance
-layout(set = 0, binding = 15, rgba32f) uniform writeonly image2D out_motion;     // previous pixel - pixel (xy), z: linear depth
+layout(set = 0, binding = 15, rgba32f) uniform writeonly image2D out_motion;     // previous pixel - pixel (xy), z: distance to the eye, w: last frame's view depth
 
 #include "include/material.glsl"
 
@@ -56,5 +56,6 @@ void main() {
     imageStore(out_normal, p, vec4(s.normal, 0.0));
     imageStore(out_albedo, p, vec4(material_albedo(m, s.uv), 1.0));
     imageStore(out_emission, p, vec4(m.emission, 0.0));
-    imageStore(out_motion, p, vec4(prev - (vec2(p) + vec2(0.5)), s.t * length(d), 0.0));
+    imageStore(out_motion, p, vec4(prev - (vec2(p) + vec2(0.5)), s.t * length(d),
+                                  view_depth(frame.camera.prev_view_proj, s.prev_position)));
 }

@@ -32,5 +32,12 @@ GRID_FN vec2 reproject(GpuCamera cam, vec3 prev_world_position) {
     return vec2((ndc.x * 0.5f + 0.5f) * cam.size.x, (ndc.y * 0.5f + 0.5f) * cam.size.y);
 }
 
+// Depth along the view axis of a world position (clip w of a perspective projection): the temporal filter compares
+// last frame's value, kept in its history, with the one the current motion predicts.
+GRID_FN float view_depth(mat4 view_proj, vec3 world_position) {
+    vec4 c = view_proj * vec4(world_position.x, world_position.y, world_position.z, 1.0f);
+    return c.w;
+}
+
 GRID_SHARED_END
 #endif

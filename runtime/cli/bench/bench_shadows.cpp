@@ -29,6 +29,8 @@ struct Run {
         req.width = w;
         req.height = h;
         req.overrides = s;
+        // Every timed frame is a single-frame estimate: no temporal filter unless the settings ask for it.
+        if (!s.explicit_values().count("temporal")) GL_TRY(req.overrides.set("temporal", "off"));
         req.frame = frame++;
         GL_TRY_ASSIGN(render::FrameSnapshot snap, extractor.extract(scene, req));
         render::FrameRequest fr;

@@ -37,6 +37,8 @@ public:
         req.height = h;
         req.overrides = base_;
         for (const auto& [k, v] : s.explicit_values()) GL_TRY(req.overrides.set(k, v));
+        // Every timed frame is a single-frame estimate: no temporal filter unless the settings ask for it.
+        if (!req.overrides.explicit_values().count("temporal")) GL_TRY(req.overrides.set("temporal", "off"));
         req.frame = frame_++;
         GL_TRY_ASSIGN(render::FrameSnapshot snap, extractor_.extract(scene_, req));
         render::FrameRequest fr;

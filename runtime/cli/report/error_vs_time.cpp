@@ -71,6 +71,8 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     // The direct term is the same for every configuration; enough area-light samples keep its noise out of the
     // comparison.
     if (!base.explicit_values().count("direct.area_samples")) GL_TRY(base.set("direct.area_samples", "256", "report"));
+    // Each configuration's frames are independent estimates (new seeds): no temporal history carried between them.
+    if (!base.explicit_values().count("temporal")) GL_TRY(base.set("temporal", "off", "report"));
     auto snapshot = [&](const rt::Settings& s) -> rt::Result<render::FrameSnapshot> {
         render::ExtractRequest req;
         req.width = opt.width;

@@ -1,0 +1,63 @@
+// Temporal filtering (issue L6, DESIGN.md §7): the `temporal` pass accumulates the shadow ratio's terms S and U
+// over frames through reprojected, persistent history (render/graph/history.h: imported, never aliased), between
+// the shadow trace (and the interleave filter) and the ratio denoise; shared/temporal.h has the rules.
+//   history "temporal.s", "temporal.u"   RGBA32F  accumulated S and U (what the denoise reads this frame)
+//           "temporal.surface"           RGBA32F  the surface each pixel saw: normal, view depth
+//           "temporal.state"             RGBA32UI instance + 1, history length n, the splat's luminance (float bits)
+// Each is imported twice per frame: "<name>.previous" (last frame's, read) and "<name>" (this frame's, written).
+// temporal = off, or a frame without shadow samples, has no temporal pass and leaves the history untouched; the
+// next frame that filters again starts without history.
+#pragma once
+#include "render/graph/history.h"
+#include "render/passes/gbuffer.h"
+#include "render/passes/lgh_shadow.h"
+#include "render/passes/pass_env.h"
+#include "shared/temporal.h"
+
+namespace render::passes {
+
+struct TemporalOptions {
+    bool enabled = false;   // temporal (auto: on from the second frame of a sequence, snapshot frame > 0)
+    shared::TemporalParams params{};   // thresholds and the history cap from the settings (size and flags per frame)
+};
+TemporalOptions temporal_options(const FrameSnapshot& snap);
+
+// The persistent images of the filter, recreated when the output size changes.
+class TemporalHistory {
+public:
+    // Makes sure images of w x h exist; `valid` false when they were just (re)created.
+    rt::Status reserve(vk::Context& ctx, uint32_t w, uint32_t h);
+    // Whether the history holds last frame's result (written by the frame just before this one).
+    bool valid() const { return written_last_frame_; }
+    // After a frame: keeps the images' states and swaps them when this frame filtered (`filtered`), and records
+    // whether the next frame may read them.
+    void end_frame(const graph::FrameGraph& g, bool filtered);
+    // The next frame must not read the history (e.g. the frame is rendered again after an LGH refit).
+    void invalidate() { written_last_frame_ = false; }
+
+    // After end_frame(): what the frame just wrote to history image `name` ("temporal.s", "temporal.u",
+    // "temporal.surface", "temporal.state"), as raw texels; its format through `format`.
+    rt::Result<std::vector<uint8_t>> download(vk::Context& ctx, const std::string& name, VkFormat& format) const;
+
+    struct Imported {
+        graph::PersistentImage::Handles s, u, surface, state;
+    };
+    Imported import_into(graph::FrameGraph& g);
+
+private:
+    graph::PersistentImage s_, u_, surface_, state_;
+    uint32_t width_ = 0, height_ = 0;
+    bool written_last_frame_ = false;
+};
+
+struct TemporalImages {
+    ImageHandle s, u;   // this frame's filtered S and U ("temporal.s", "temporal.u")
+    ImageHandle state;  // "temporal.state": instance + 1, history length, splat luminance per pixel
+};
+
+// The temporal pass over the (screen-space) S and U; `splat` is the unshadowed splat they belong to.
+rt::Result<TemporalImages> add_temporal(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb, ImageHandle splat,
+                                        const ShadowImages& su,
+                                      TemporalHistory& history, const TemporalOptions& options, bool lights_changed);
+
+}  // namespace render::passes
