@@ -19,6 +19,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(GRIDLIGHT_WERROR "Treat warnings in gridlight's own code as errors" OFF)
 option(GRIDLIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRIDLIGHT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies ASan + UBSan)" OFF)
 option(GRIDLIGHT_BUILD_TESTS "Build the tests" ON)
 option(GRIDLIGHT_BUILD_EDITOR "Build the editor (GLFW + Dear ImGui)" ON)
 

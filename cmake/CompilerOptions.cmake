@@ -18,5 +18,15 @@ if(GRIDLIGHT_SANITIZE)
                                                      -fno-sanitize-recover=undefined)
   target_link_options(gridlight_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(GRIDLIGHT_FUZZ)
+  # Coverage instrumentation for libFuzzer plus ASan and UBSan on gridlight's own code; the fuzz targets
+  # (tests/fuzz) link the fuzzer runtime themselves. Third-party libraries stay uninstrumented.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GRIDLIGHT_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  target_compile_options(gridlight_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(gridlight_options INTERFACE -fsanitize=address,undefined)
+endif()
 # GLM: radians everywhere, depth range [0, 1] as in Vulkan.
 target_compile_definitions(gridlight_options INTERFACE GLM_FORCE_RADIANS GLM_FORCE_DEPTH_ZERO_TO_ONE)

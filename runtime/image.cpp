@@ -24,7 +24,8 @@ Status finish(const std::string& tmp, const std::string& path) {
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
-        std::filesystem::remove(tmp, ec);
+        std::error_code ignored;   // the rename's error is the one to report
+        std::filesystem::remove(tmp, ignored);
         return Error{str("cannot write ", path, ": rename failed: ", ec.message())};
     }
     return {};

@@ -10,6 +10,7 @@
 #include "runtime/cli/args.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/frame_loop.h"
+#include "runtime/cli/output_paths.h"
 #include "runtime/cli/stats_json.h"
 #include "runtime/image.h"
 #include "runtime/log.h"
@@ -83,6 +84,13 @@ int cmd_render(int argc, char** argv) {
     opt.validation = args->has("validation");
     const std::string prefix = args->get("out", default_prefix(opt.scene));
     const bool every = args->has("out-every");
+    // Bad output paths fail before anything is rendered or written (no partial output, DESIGN.md §10).
+    for (const char* ext : {".exr", ".png"})
+        if (auto st = check_output_file("--out", prefix + ext, true); !st)
+            return ErrorExit::report("render", st.error().message.c_str(), 1);
+    if (args->has("stats"))
+        if (auto st = check_output_file("--stats", args->get("stats"), false); !st)
+            return ErrorExit::report("render", st.error().message.c_str(), 1);
 
     auto loop = FrameLoop::create(opt);
     if (!loop) return ErrorExit::report("render", loop.error().message.c_str(), loop.error().exit_code);

@@ -1,5 +1,8 @@
 #include "runtime/cli/frame_loop.h"
 
+#include "ecs/components/vpl_emitter.h"
+#include "render/vpl_plan.h"
+#include "runtime/scene/scene_limits.h"
 #include "runtime/scene/terrain.h"
 
 #include "render/cpu/cpu_renderer.h"
@@ -10,12 +13,58 @@
 
 namespace cli {
 
+namespace {
+
+static_assert(rt::k_max_vpl_bounces == render::k_max_vpl_bounces, "scene files accept the bounces the renderer traces");
+
+// The scene's VPL emitters under the effective settings, planned as the renderer will plan them, so that a
+// budget the renderer cannot hold (or a bounce count it cannot trace) fails before any device work or output,
+// naming the scene, the emitter and the fields.
+rt::Status check_vpl_budget(const rt::Scene& scene, const rt::Settings& overrides) {
+    render::FrameSnapshot snap;
+    snap.settings = scene.settings;
+    snap.settings.merge(overrides);
+    const ecs::Registry& r = scene.registry;
+    auto name_of = [&](ecs::Entity e) {
+        const rt::Name* n = r.try_get<rt::Name>(e);
+        return n ? rt::str("'", n->value, "'") : rt::str("entity ", ecs::to_index(e));
+    };
+    ecs::Entity largest = ecs::null;
+    uint64_t largest_slots = 0;
+    for (auto [e, em] : r.view<ecs::VplEmitter>().each()) {
+        if (!em.enabled) continue;
+        if (em.max_bounces < 1 || em.max_bounces > render::k_max_vpl_bounces)
+            return rt::Error{rt::str(scene.name, ": light ", name_of(e), ": vpl_emitter.max_bounces ", em.max_bounces,
+                                     " is out of range [1, ", render::k_max_vpl_bounces, "]")};
+        render::EmitterSnapshot es;
+        es.path_budget = em.path_budget;
+        es.max_bounces = em.max_bounces;
+        es.seed = em.seed;
+        es.entity = e;
+        snap.emitters.push_back(es);
+        const uint64_t slots = uint64_t(em.path_budget) * em.max_bounces;
+        if (largest == ecs::null || slots > largest_slots) { largest = e; largest_slots = slots; }
+    }
+    if (snap.emitters.empty()) return {};
+    auto plan = render::plan_vpl_paths(snap);
+    if (plan) return {};
+    const long long target = snap.settings.integer("vpl.count");
+    return rt::Error{rt::str(scene.name, ": ", snap.emitters.size(), " VPL emitter(s), the largest light ", name_of(largest),
+                             " with vpl_emitter.paths ", r.get<ecs::VplEmitter>(largest).path_budget, " x max_bounces ",
+                             r.get<ecs::VplEmitter>(largest).max_bounces,
+                             target > 0 ? rt::str(", scaled to setting vpl.count = ", target) : std::string(), ": ",
+                             plan.error().message)};
+}
+
+}  // namespace
+
 FrameLoop::~FrameLoop() = default;
 
 rt::Result<std::unique_ptr<FrameLoop>> FrameLoop::create(const FrameLoopOptions& options) {
     std::unique_ptr<FrameLoop> loop(new FrameLoop());
     loop->options_ = options;
     GL_TRY_ASSIGN(loop->scene_, rt::load_scene(options.scene));
+    GL_TRY(check_vpl_budget(loop->scene_, options.settings));
     FrameLoop* self = loop.get();
     loop->schedule_.add(ecs::Phase::update, "animate", rt::animate);
     loop->schedule_.add(ecs::Phase::update, "animate-terrain", rt::terrain_animation_system(loop->scene_));

@@ -49,7 +49,6 @@ int main(int argc, char** argv) {
     }
     for (const Command& c : k_commands)
         if (cmd == c.name) return c.fn(argc, argv);
-    std::fprintf(stderr, "gridlight: unknown command '%s'\n", cmd.c_str());
-    print_usage(stderr);
+    std::fprintf(stderr, "gridlight: usage error: unknown command '%s' (gridlight --help lists the commands)\n", cmd.c_str());
     return 2;
 }

@@ -3,7 +3,9 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -26,6 +28,7 @@
 #include "runtime/scene/loader_base.h"
 #include "runtime/scene/loader_gltf.h"
 #include "runtime/scene/loader_transform.h"
+#include "runtime/scene/scene_limits.h"
 
 namespace rt {
 namespace {
@@ -196,6 +199,9 @@ public:
 
     Result<Scene> run() {
         const tinygltf::Model& model = f_.model;
+        // asset.version is "<major>.<minor>"; a loader reads the major version it was written for (glTF 3.1).
+        if (const std::string& v = model.asset.version; v.rfind("2.", 0) != 0 && v != "2")
+            return Error{str(f_.path, ": asset.version '", v, "' is not supported (this loader reads glTF 2.x)")};
         for (const std::string& ext : model.extensionsRequired)
             if (!k_supported_extensions.count(ext))
                 return Error{str(f_.path, ": requires extension ", ext, ", which is not supported")};
@@ -309,6 +315,7 @@ private:
         }
         const std::size_t attachments = primitives + (camera ? 1 : 0) + (light >= 0 ? 1 : 0);
         if (attachments == 0) return {};
+        GL_TRY(check_world_matrix(where, world, primitives > 0));
         const std::string base = unique(node.name.empty() ? str("node", index) : node.name);
         auto name_of = [&](const std::string& part) { return attachments == 1 ? base : unique(str(base, "/", part)); };
 
@@ -326,6 +333,27 @@ private:
         return {};
     }
 
+    // What the renderer can represent (scene_limits.h): a position within ±k_max_coordinate and, for meshes,
+    // axes scaled by k_min_scale..k_max_scale (a zero scale is a singular instance transform).
+    static Status check_world_matrix(const std::string& where, const glm::dmat4& world, bool has_mesh) {
+        const glm::dvec3 t(world[3]);
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(t[i]) > k_max_coordinate)
+                return Error{str(where, ": world translation (", t.x, ", ", t.y, ", ", t.z, ") is out of range: each coordinate must be within +-",
+                                 k_max_coordinate, " m")};
+        if (!has_mesh) return {};
+        for (int c = 0; c < 3; ++c) {
+            const double len = glm::length(glm::dvec3(world[c]));
+            if (!(len >= k_min_scale && len <= k_max_scale))
+                return Error{str(where, ": world scale ", len, " along axis ", "xyz"[c], " is out of range: it must be in [",
+                                 k_min_scale, ", ", k_max_scale, "]", len == 0.0 ? " (a zero scale is a singular transform)" : "")};
+        }
+        const double det = glm::determinant(glm::dmat3(world));
+        if (!(std::abs(det) >= k_min_scale * k_min_scale * k_min_scale))
+            return Error{str(where, ": world matrix is singular (determinant ", det, ")")};
+        return {};
+    }
+
     Status add_camera(int index, const std::string& name, const ecs::Transform& t) {
         const tinygltf::Camera& c = f_.model.cameras[index];
         const std::string where = str(f_.path, ": ", quoted_name("camera", index, c.name));
@@ -333,15 +361,18 @@ private:
         if (!std::isfinite(p.yfov) || p.yfov <= 0.0 || p.yfov >= k_pi)
             return Error{str(where, ": yfov ", p.yfov, " is not in (0, pi)")};
         if (!std::isfinite(p.znear) || p.znear <= 0.0) return Error{str(where, ": znear ", p.znear, " is not positive")};
+        if (p.znear < k_min_camera_near) return Error{str(where, ": znear ", p.znear, " is too small: it must be >= ", k_min_camera_near)};
         if (!std::isfinite(p.zfar) || (p.zfar != 0.0 && p.zfar <= p.znear))
             return Error{str(where, ": zfar ", p.zfar, " is not greater than znear ", p.znear)};
+        if (p.zfar > p.znear * k_max_camera_far_over_near * (1.0 + 1e-6))
+            return Error{str(where, ": zfar / znear = ", p.zfar / p.znear, " is over ", k_max_camera_far_over_near, " (depth precision)")};
         if (!std::isfinite(p.aspectRatio) || p.aspectRatio < 0.0)
             return Error{str(where, ": aspectRatio ", p.aspectRatio, " is negative")};
         ecs::Camera cam;
         cam.fov_y = static_cast<float>(p.yfov);
         cam.z_near = static_cast<float>(p.znear);
-        // zfar 0 means an infinite far plane; use a far plane far beyond any scene instead.
-        cam.z_far = p.zfar > 0.0 ? static_cast<float>(p.zfar) : std::max(1.0e5f, cam.z_near * 1.0e6f);
+        // zfar 0 means an infinite far plane; use the farthest plane the renderer's depth precision allows.
+        cam.z_far = p.zfar > 0.0 ? static_cast<float>(p.zfar) : static_cast<float>(p.znear * k_max_camera_far_over_near);
         cam.aspect = static_cast<float>(p.aspectRatio);
         ecs::Entity e = make_entity(name, t);
         scene_.registry.emplace<ecs::Camera>(e, cam);
@@ -471,6 +502,12 @@ private:
 std::string trimmed(std::string s) {
     if (s.rfind("[json.exception", 0) == 0)
         if (auto p = s.find("] "); p != std::string::npos) s = s.substr(p + 2);
+    // tinygltf quotes a bad data URI in full (the whole buffer as base64): keep its start.
+    for (std::size_t p = s.find("data:"); p != std::string::npos; p = s.find("data:", p + 1)) {
+        std::size_t end = p;
+        while (end < s.size() && s[end] != ' ' && s[end] != '\n') ++end;
+        if (end - p > 48) s.replace(p + 40, end - p - 40, str("...(", end - p, " characters)"));
+    }
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
     for (char& c : s)
         if (c == '\n') c = ';';
@@ -488,6 +525,16 @@ Result<Scene> load_gltf(const std::string& path, const GltfOptions& options, Glt
     std::string err, warn;
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".glb") {
+        // tinygltf does not check the GLB container version; version 1 is the old, incompatible KHR_binary_glTF.
+        std::ifstream in(path, std::ios::binary);
+        unsigned char header[8] = {};
+        in.read(reinterpret_cast<char*>(header), sizeof header);
+        if (in.gcount() == sizeof header && std::memcmp(header, "glTF", 4) == 0) {
+            const uint32_t version = header[4] | header[5] << 8 | header[6] << 16 | uint32_t(header[7]) << 24;
+            if (version != 2) return Error{str(path, ": GLB container version ", version, " is not supported (only 2)")};
+        }
+    }
     const bool ok = ext == ".glb" ? ctx.LoadBinaryFromFile(&model, &err, &warn, path)
                                   : ctx.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) return Error{str(path, ": cannot load glTF: ", err.empty() ? "unknown error" : trimmed(err))};

@@ -206,11 +206,11 @@ Result<std::string> JsonReader::string(const Json& v, const std::string& path, b
     return s;
 }
 
-Result<glm::dvec3> JsonReader::vec3(const Json& v, const std::string& path) const {
+Result<glm::dvec3> JsonReader::vec3(const Json& v, const std::string& path, Range range) const {
     if (!v.is_array() || v.size() != 3) return fail(path, str("expected [x, y, z], got ", json_describe(v)));
     glm::dvec3 out(0.0);
     for (int i = 0; i < 3; ++i) {
-        GL_TRY_ASSIGN(out[i], number(v[i], json_index(path, i)));
+        GL_TRY_ASSIGN(out[i], number(v[i], json_index(path, i), range));
     }
     return out;
 }

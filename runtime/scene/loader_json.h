@@ -57,8 +57,8 @@ public:
     Result<std::int64_t> integer(const Json& v, const std::string& path, std::int64_t min, std::int64_t max) const;
     Result<bool> boolean(const Json& v, const std::string& path) const;
     Result<std::string> string(const Json& v, const std::string& path, bool allow_empty = false) const;
-    // [x, y, z] of finite numbers.
-    Result<glm::dvec3> vec3(const Json& v, const std::string& path) const;
+    // [x, y, z] of finite numbers, each within `range`.
+    Result<glm::dvec3> vec3(const Json& v, const std::string& path, Range range = {}) const;
     // [r, g, b] or a scalar (-> r = g = b), each within `range`.
     Result<glm::dvec3> rgb(const Json& v, const std::string& path, Range range) const;
 

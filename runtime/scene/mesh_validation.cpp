@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "runtime/scene/scene.h"
+#include "runtime/scene/scene_limits.h"
 
 namespace rt {
 namespace {
@@ -65,6 +66,10 @@ Status validate_mesh(const MeshData& mesh, const std::string& where) {
     for (std::size_t i = 0; i < n; ++i) {
         if (!finite(mesh.positions[i]))
             return Error{str(where, ": vertex ", i, " has a non-finite position ", format_vec(mesh.positions[i]))};
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(double(mesh.positions[i][c])) > k_max_coordinate)
+                return Error{str(where, ": vertex ", i, " position ", format_vec(mesh.positions[i]),
+                                 " is out of range: each coordinate must be within +-", k_max_coordinate, " m")};
         if (!mesh.normals.empty() && !finite(mesh.normals[i]))
             return Error{str(where, ": vertex ", i, " has a non-finite normal ", format_vec(mesh.normals[i]))};
         if (!mesh.uvs.empty() && !finite(mesh.uvs[i]))

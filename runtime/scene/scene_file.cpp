@@ -26,6 +26,7 @@
 #include "runtime/scene/loader_base.h"
 #include "runtime/scene/loader_json.h"
 #include "runtime/scene/loader_transform.h"
+#include "runtime/scene/scene_limits.h"
 
 namespace rt {
 namespace {
@@ -35,6 +36,9 @@ using loader::Json;
 using loader::json_child;
 using loader::json_index;
 using loader::Range;
+
+// Positions (metres) and per-axis scales the renderer can represent (scene_limits.h).
+const Range k_coordinate_range = Range::between(-k_max_coordinate, k_max_coordinate);
 
 const Json* find(const Json& obj, std::string_view key) {
     auto it = obj.find(key);
@@ -169,7 +173,7 @@ private:
     // position / orientation / scale keys of `o` applied to `t`.
     Status read_placement(const Json& o, const std::string& path, ecs::Transform& t, bool need_orientation) {
         if (const Json* v = find(o, "position")) {
-            GL_TRY_ASSIGN(const glm::dvec3 p, in_.vec3(*v, json_child(path, "position")));
+            GL_TRY_ASSIGN(const glm::dvec3 p, in_.vec3(*v, json_child(path, "position"), k_coordinate_range));
             t.position = glm::vec3(p);
         }
         const Json* euler = find(o, "rotation_euler_degrees");
@@ -194,14 +198,17 @@ private:
             if (!(glm::length(d) > 0.0)) return in_.fail(json_child(path, "direction"), "is a zero vector");
             t.rotation = loader::look_rotation(d, up_v);
         } else if (look) {
-            GL_TRY_ASSIGN(const glm::dvec3 target, in_.vec3(*look, json_child(path, "look_at")));
+            GL_TRY_ASSIGN(const glm::dvec3 target, in_.vec3(*look, json_child(path, "look_at"), k_coordinate_range));
             const glm::dvec3 d = target - glm::dvec3(t.position);
             if (!(glm::length(d) > 1e-9)) return in_.fail(json_child(path, "look_at"), "equals the position");
             t.rotation = loader::look_rotation(d, up_v);
         }
         if (const Json* v = find(o, "scale")) {
-            GL_TRY_ASSIGN(const glm::dvec3 s, in_.rgb(*v, json_child(path, "scale"), Range{}));
+            GL_TRY_ASSIGN(const glm::dvec3 s, in_.rgb(*v, json_child(path, "scale"), Range::between(-k_max_scale, k_max_scale)));
             if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) return in_.fail(json_child(path, "scale"), "a scale component is zero");
+            for (int i = 0; i < 3; ++i)
+                if (std::abs(s[i]) < k_min_scale)
+                    return in_.fail(json_child(path, "scale"), str("the scale component ", s[i], " is too small: |scale| must be >= ", k_min_scale));
             t.scale = glm::vec3(s);
         }
         return {};
@@ -289,7 +296,7 @@ private:
             e.path_budget = static_cast<uint32_t>(n);
         }
         if (const Json* v = find(o, "max_bounces")) {
-            GL_TRY_ASSIGN(const auto n, in_.integer(*v, json_child(path, "max_bounces"), 0, 1024));
+            GL_TRY_ASSIGN(const auto n, in_.integer(*v, json_child(path, "max_bounces"), 1, k_max_vpl_bounces));
             e.max_bounces = static_cast<uint32_t>(n);
         }
         if (const Json* v = find(o, "seed")) {
@@ -499,6 +506,12 @@ private:
         if (!(c.z_far > c.z_near))
             return in_.fail(json_child(path, find(o, "far") ? "far" : "near"),
                             str("far (", c.z_far, ") must be greater than near (", c.z_near, ")"));
+        if (c.z_near < static_cast<float>(k_min_camera_near))
+            return in_.fail(json_child(path, "near"), str("the value ", c.z_near, " is too small: near must be >= ", k_min_camera_near));
+        if (double(c.z_far) > double(c.z_near) * k_max_camera_far_over_near * (1.0 + 1e-6))  // float rounding of both
+            return in_.fail(json_child(path, find(o, "far") ? "far" : "near"),
+                            str("far / near = ", double(c.z_far) / double(c.z_near), " is over ", k_max_camera_far_over_near,
+                                " (depth precision)"));
         return {};
     }
 
