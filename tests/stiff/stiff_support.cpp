@@ -21,6 +21,7 @@
 #include "runtime/scene/loader_transform.h"
 #include "shared/color.h"
 #include "shared/random.h"
+#include "tests/support/gpu_test.h"
 #include "tests/support/render_test.h"
 
 namespace stiff {
@@ -268,19 +269,6 @@ std::vector<shared::Vpl> vpl_cloud(uint32_t n, glm::vec3 lo, glm::vec3 hi, glm::
     return v;
 }
 
-namespace {
-
-render::passes::PipelineCache& pipelines(render::vk::Context& ctx) {
-    static std::unique_ptr<render::passes::PipelineCache> cache;
-    static render::vk::Context* owner = nullptr;
-    if (!cache || owner != &ctx) {
-        cache = std::make_unique<render::passes::PipelineCache>(ctx);
-        owner = &ctx;
-    }
-    return *cache;
-}
-
-}  // namespace
 
 VplSplat splat_vpls(render::vk::Context& ctx, const std::vector<shared::Vpl>& vpls,
                     const render::cpu::GBufferImages& g, const VplSplatOptions& o) {
@@ -292,7 +280,7 @@ VplSplat splat_vpls(render::vk::Context& ctx, const std::vector<shared::Vpl>& vp
         return r;
     }
     render::lgh::LghStorage storage;
-    render::lgh::LghRunner runner(ctx, pipelines(ctx));
+    render::lgh::LghRunner runner(ctx, test::pipeline_cache(ctx));
     render::lgh::LghParams params;
     params.min_root_size = o.min_root_size;
     auto run = runner.build(bufs->vpls, bufs->count, cap, storage, params);

@@ -2,7 +2,20 @@
 
 #include <memory>
 
+#include "render/passes/pipeline_cache.h"
+
 namespace test {
+
+render::passes::PipelineCache& pipeline_cache(render::vk::Context& ctx) {
+    static std::unique_ptr<render::passes::PipelineCache> cache;
+    static render::vk::Context* owner = nullptr;
+    if (!cache || owner != &ctx) {
+        cache = std::make_unique<render::passes::PipelineCache>(ctx);
+        owner = &ctx;
+    }
+    return *cache;
+}
+
 namespace {
 
 struct SharedContext {

@@ -5,7 +5,14 @@
 
 #include "render/vk/context.h"
 
+namespace render::passes {
+class PipelineCache;
+}
+
 namespace test {
+
+// One pipeline cache per test binary for tests that run passes or the LGH runner directly (pipelines compile once).
+render::passes::PipelineCache& pipeline_cache(render::vk::Context& ctx);
 
 class GpuTest : public ::testing::Test {
 public:

@@ -1,6 +1,6 @@
 gridlight_add_test(lgh_tests
   SOURCES lgh_math_test.cpp lgh_mirror_test.cpp lgh_check.cpp
-  LIBS gridlight::render
+  LIBS gridlight::gpu_test_support
   LABELS "unit")
 gridlight_add_test(lgh_gpu_tests
   SOURCES lgh_gpu_test.cpp lgh_degenerate_test.cpp lgh_check.cpp

@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "tests/support/gpu_test.h"
+
 namespace lgh_test {
 
 using render::lgh::Accumulation;
@@ -13,23 +15,13 @@ using render::lgh::LghParams;
 using render::lgh::LghRunner;
 using render::lgh::LghStorage;
 
-render::passes::PipelineCache& pipelines(render::vk::Context& ctx) {
-    static std::unique_ptr<render::passes::PipelineCache> cache;
-    static render::vk::Context* owner = nullptr;
-    if (!cache || owner != &ctx) {
-        cache = std::make_unique<render::passes::PipelineCache>(ctx);
-        owner = &ctx;
-    }
-    return *cache;
-}
-
 rt::Result<Built> build_gpu(render::vk::Context& ctx, const std::vector<shared::Vpl>& vpls, const LghParams& params,
                             uint32_t capacity, int64_t count) {
     const uint32_t n = count < 0 ? uint32_t(vpls.size()) : uint32_t(count);
     const uint32_t cap = std::max<uint32_t>({capacity, uint32_t(vpls.size()), 1u});
     GL_TRY_ASSIGN(render::lgh::VplBuffers bufs, render::lgh::upload_vpls(ctx, vpls, n, cap));
     LghStorage storage;
-    LghRunner runner(ctx, pipelines(ctx));
+    LghRunner runner(ctx, test::pipeline_cache(ctx));
     Built b;
     GL_TRY_ASSIGN(b.run, runner.build(bufs.vpls, bufs.count, cap, storage, params));
     b.header = b.run.header;

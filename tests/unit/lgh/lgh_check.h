@@ -22,9 +22,6 @@ struct Built {
     render::lgh::LghRun run;
 };
 
-// One pipeline cache per test binary (pipelines compile once).
-render::passes::PipelineCache& pipelines(render::vk::Context& ctx);
-
 // Uploads `vpls` (count word = vpls.size() unless given, capacity = max(size, capacity)), builds and downloads.
 rt::Result<Built> build_gpu(render::vk::Context& ctx, const std::vector<shared::Vpl>& vpls,
                             const render::lgh::LghParams& params, uint32_t capacity = 0, int64_t count = -1);

@@ -132,7 +132,7 @@ TEST_F(LghGpu, StorageIsRefittedWhenTheVertexCapacityIsWrong) {
     const auto vpls = render::lgh::synthetic_room_vpls(20000, 7);
     auto bufs = render::lgh::upload_vpls(ctx(), vpls, 20000, 20000);
     ASSERT_TRUE(bufs.ok());
-    render::lgh::LghRunner runner(ctx(), lgh_test::pipelines(ctx()));
+    render::lgh::LghRunner runner(ctx(), test::pipeline_cache(ctx()));
     for (uint32_t guess : {200u, 2000000u}) {   // far too small, far too large
         render::lgh::LghCapacity cap = render::lgh::estimate_capacity(20000, Accumulation::float32);
         cap.vertices = guess;
@@ -198,7 +198,7 @@ TEST_F(LghGpu, UnchangedVplsImportTheLghInsteadOfRebuilding) {
     const auto vpls = render::lgh::synthetic_room_vpls(5000, 12);
     auto bufs = render::lgh::upload_vpls(ctx(), vpls, 5000, 5000);
     ASSERT_TRUE(bufs.ok());
-    auto& pipes = lgh_test::pipelines(ctx());
+    auto& pipes = test::pipeline_cache(ctx());
     render::lgh::LghRunner runner(ctx(), pipes);
     render::lgh::LghStorage storage;
     auto built = runner.build(bufs->vpls, bufs->count, 5000, storage, params());

@@ -34,7 +34,7 @@ protected:
     std::string scan_and_compare(const std::vector<uint32_t>& values, bool popcount, bool in_place) {
         const uint64_t n = values.size();
         const uint32_t max_bins = lgh::sort_max_bins(ctx().info().limits.maxComputeSharedMemorySize);
-        auto pl = lgh::fetch_pipelines(lgh_test::pipelines(ctx()), lgh::Accumulation::float32, max_bins);
+        auto pl = lgh::fetch_pipelines(test::pipeline_cache(ctx()), lgh::Accumulation::float32, max_bins);
         if (!pl.ok()) return pl.error().message;
         auto header = vk::Buffer::create(ctx(), {sizeof(shared::LghHeader),
                                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -107,7 +107,7 @@ TEST_F(LghLarge, SortOfAFoldedDispatchMatchesTheCpu) {
     auto storage = lgh::LghStorage::create(ctx(), lgh::estimate_capacity(n, p.accumulation));
     ASSERT_TRUE(storage.ok()) << storage.error().message;
     const uint32_t max_bins = lgh::sort_max_bins(ctx().info().limits.maxComputeSharedMemorySize);
-    auto pl = lgh::fetch_pipelines(lgh_test::pipelines(ctx()), p.accumulation, max_bins);
+    auto pl = lgh::fetch_pipelines(test::pipeline_cache(ctx()), p.accumulation, max_bins);
     ASSERT_TRUE(pl.ok()) << pl.error().message;
     const uint32_t max_x = ctx().info().limits.maxComputeWorkGroupCount[0];
     ASSERT_GT(uint64_t(n), 65ull * max_x) << "the test must fold its per-VPL dispatches";
