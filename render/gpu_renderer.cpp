@@ -142,7 +142,16 @@ struct GpuRenderer::Impl {
         lgh::LghParams lgh_params;
         std::optional<graph::BufferHandle> shadow_slots;   // "shadow.slots": uint64 per pixel and sub-sample
         uint32_t shadow_samples = 0;
-        bool temporal = false;   // the temporal pass runs (its history is written)
+        bool temporal = false;            // the temporal pass runs (its history is written)
+        bool temporal_indirect = false;   // and the temporal-indirect pass (temporal.indirect)
+        // Whether `h` is one of the imported history images (read from its owner after the frame, never exported).
+        std::optional<std::string> history_name(graph::ImageHandle h) const {
+            for (const char* t : {"temporal.s", "temporal.u", "temporal.state", "temporal.indirect"}) {
+                auto it = images.find(t);
+                if (it != images.end() && it->second.index == h.index) return std::string(t);
+            }
+            return std::nullopt;
+        }
     };
     rt::Result<Frame> build(graph::FrameGraph& g, const FrameSnapshot& snap) {
         passes::PassEnv env{ctx, pipelines, snap, scene, &bvh, geometry.scene().width(), {}};
@@ -248,19 +257,25 @@ struct GpuRenderer::Impl {
                 }
                 // Temporal filtering of S and U (screen space, after the interleave filter, before the denoise).
                 const passes::TemporalOptions to = passes::temporal_options(snap);
+                std::optional<passes::TemporalImages> ti;
                 if (su && to.enabled) {
                     // Lights changed: the hierarchy was rebuilt because an emitter changed (not only the geometry).
                     const bool lights_changed = f.lgh->rebuilt && snap.changed.emitters;
-                    GL_TRY_ASSIGN(const passes::TemporalImages ti,
-                                  passes::add_temporal(g, env, gb, unshadowed, *su, temporal, to, lights_changed));
-                    su = passes::ShadowImages{ti.s, ti.u};
-                    f.images["temporal.s"] = ti.s;
-                    f.images["temporal.u"] = ti.u;
-                    f.images["temporal.state"] = ti.state;
+                    GL_TRY_ASSIGN(ti, passes::add_temporal(g, env, gb, unshadowed, *su, temporal, to, lights_changed));
+                    su = passes::ShadowImages{ti->s, ti->u};
+                    f.images["temporal.s"] = ti->s;
+                    f.images["temporal.u"] = ti->u;
+                    f.images["temporal.state"] = ti->state;
                     f.temporal = true;
                 }
                 if (su) {
                     GL_TRY_ASSIGN(indirect, passes::add_shadow_denoise(g, env, gb, unshadowed, *su));
+                }
+                if (ti && to.indirect) {   // temporal.indirect: the final indirect is accumulated too
+                    f.images["indirect.denoised"] = indirect;
+                    GL_TRY_ASSIGN(indirect, passes::add_temporal_indirect(g, env, gb, indirect, *ti, temporal, to));
+                    f.images["temporal.indirect"] = indirect;
+                    f.temporal_indirect = true;
                 }
                 f.images["indirect"] = indirect;
                 terms.push_back(indirect);
@@ -334,7 +349,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     const bool scan = snap.settings.boolean("debug.nonfinite");
     if (scan)
         for (const auto& [name, h] : f.images)
-            if (name.rfind("temporal.", 0) != 0) g.export_resource(h);
+            if (!f.history_name(h)) g.export_resource(h);
     g.export_resource(f.images.at("final"));
     g.export_resource(f.counters);
     if (f.vpls) g.export_resource(f.vpls->count);
@@ -351,11 +366,11 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         auto it = f.images.find(name);
         if (it == f.images.end())
             return rt::Error{rt::str("stage output '", name, "' does not exist in this frame")};
-        if (name.rfind("temporal.", 0) != 0) g.export_resource(it->second);   // the history is read from its owner
+        if (!f.history_name(it->second)) g.export_resource(it->second);   // the history is read from its owner
     }
     GL_TRY(g.compile());
     GL_TRY_ASSIGN(graph::ExecuteResult ex, m.backend.execute(g));
-    m.temporal.end_frame(g, f.temporal);
+    m.temporal.end_frame(g, f.temporal, f.temporal_indirect);
 
     FrameOutputs out;
     out.plan = g.plan().dump();
@@ -363,11 +378,9 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     for (const auto& t : ex.timings) out.passes.push_back({t.name, t.gpu_ms});
     out.timing_source = ex.timing_source;
     auto fetch = [&](graph::ImageHandle h) -> rt::Result<rt::Image> {
-        for (const char* t : {"temporal.s", "temporal.u", "temporal.state"}) {   // imported history images
-            auto it = f.images.find(t);
-            if (it == f.images.end() || it->second.index != h.index) continue;
+        if (const std::optional<std::string> t = f.history_name(h)) {   // imported history images
             VkFormat format{};
-            GL_TRY_ASSIGN(auto bytes, m.temporal.download(m.ctx, t, format));
+            GL_TRY_ASSIGN(auto bytes, m.temporal.download(m.ctx, *t, format));
             return to_image(bytes, format, uint32_t(snap.width), uint32_t(snap.height));
         }
         GL_TRY_ASSIGN(auto bytes, m.backend.download(g, h));

@@ -48,6 +48,7 @@ const SettingSpec k_table[] = {
     {"temporal", T::choice, "auto", 0, 0, "auto|on|off",
      "temporal filtering of the shadow ratio (auto: from the second frame of a sequence on, i.e. --frames N > 1 and "
      "the editor; it needs shadow samples: nothing runs with lgh.shadows=off)"},
+    {"temporal.indirect", T::boolean, "off", 0, 0, "", "also accumulate the final shadowed indirect light (after the ratio denoise) with the history lengths the S and U filter chose per pixel"},
     {"temporal.max_history", T::integer, "4", 1, 1024, "", "history length cap n: the running mean turns exponential (weight 1/n) after it; short enough that a pixel whose history was dropped (moved light, disocclusion) is back to the steady error within 4 frames (raise it for static views)"},
     {"temporal.fix_frames", T::integer, "4", 0, 64, "", "pixels with at most this many frames of history (disoccluded, reset, starting) take the 3x3 mean of their surface instead of their own value"},
     {"temporal.depth_threshold", T::real, "0.05", 0, 10, "", "relative view-depth mismatch |z_prev - z|/z that rejects history (disocclusion)"},

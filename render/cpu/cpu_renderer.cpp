@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "render/cpu/cpu_interleave.h"
 #include "render/cpu/cpu_lgh_shadow.h"
@@ -176,18 +177,26 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
                 if (request.want("shadow.s")) out.images["shadow.s"] = su.s;
                 if (request.want("shadow.u")) out.images["shadow.u"] = su.u;
                 const passes::TemporalOptions to = passes::temporal_options(snap);
+                std::optional<TemporalHistoryCpu> next;
+                shared::TemporalParams tp = to.params;
                 if (to.enabled) {
                     StageClock ct(out, "temporal");
                     if (!temporal_) temporal_ = std::make_unique<TemporalHistoryCpu>();
-                    shared::TemporalParams tp = to.params;
                     tp.lights_changed = vpls_regenerated && snap.changed.emitters ? 1u : 0u;
-                    cpu_temporal(*g, snap.camera.view_proj, indirect, su, *temporal_, tp);
+                    next = cpu_temporal(*g, snap.camera.view_proj, indirect, su, *temporal_, tp);
                     if (request.want("temporal.s")) out.images["temporal.s"] = su.s;
                     if (request.want("temporal.u")) out.images["temporal.u"] = su.u;
-                    if (request.want("temporal.state")) out.images["temporal.state"] = temporal_->state;
+                    if (request.want("temporal.state")) out.images["temporal.state"] = next->state;
                     temporal_ran = true;
                 }
                 indirect = cpu_shadow_denoise(*g, unshadowed, su, passes::k_shadow_denoise_steps);
+                if (next && to.indirect) {   // temporal.indirect: the final indirect is accumulated too
+                    StageClock ct(out, "temporal-indirect");
+                    if (request.want("indirect.denoised")) out.images["indirect.denoised"] = indirect;
+                    cpu_temporal_indirect(*g, indirect, *temporal_, *next, tp);
+                    if (request.want("temporal.indirect")) out.images["temporal.indirect"] = indirect;
+                }
+                if (next) *temporal_ = std::move(*next);
             } else if (tiled) {
                 indirect = std::move(cpu_interleave_filter(*g, {&indirect}, fo.depth_threshold, fo.normal_threshold)[0]);
             }

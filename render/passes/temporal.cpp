@@ -16,6 +16,7 @@ TemporalOptions temporal_options(const FrameSnapshot& snap) {
     o.params.light_threshold = float(s.real("temporal.light_threshold"));
     o.params.max_history = uint32_t(s.integer("temporal.max_history"));
     o.params.fix_frames = uint32_t(s.integer("temporal.fix_frames"));
+    o.indirect = s.boolean("temporal.indirect");
     return o;
 }
 
@@ -31,7 +32,24 @@ rt::Status TemporalHistory::reserve(vk::Context& ctx, uint32_t w, uint32_t h) {
     width_ = w;
     height_ = h;
     written_last_frame_ = false;
+    indirect_written_last_frame_ = false;
     return {};
+}
+
+rt::Status TemporalHistory::reserve_indirect(vk::Context& ctx) {
+    if (indirect_width_ == width_ && indirect_height_ == height_) return {};
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    GL_TRY_ASSIGN(indirect_, graph::PersistentImage::create(
+                                 ctx, {VK_FORMAT_R32G32B32A32_SFLOAT, width_, height_, usage, "temporal.indirect"}));
+    indirect_width_ = width_;
+    indirect_height_ = height_;
+    indirect_written_last_frame_ = false;
+    return {};
+}
+
+graph::PersistentImage::Handles TemporalHistory::import_indirect(graph::FrameGraph& g) {
+    return indirect_.import_into(g, "temporal.indirect");
 }
 
 TemporalHistory::Imported TemporalHistory::import_into(graph::FrameGraph& g) {
@@ -39,14 +57,16 @@ TemporalHistory::Imported TemporalHistory::import_into(graph::FrameGraph& g) {
             surface_.import_into(g, "temporal.surface"), state_.import_into(g, "temporal.state")};
 }
 
-void TemporalHistory::end_frame(const graph::FrameGraph& g, bool filtered) {
+void TemporalHistory::end_frame(const graph::FrameGraph& g, bool filtered, bool filtered_indirect) {
     if (filtered) {
         s_.end_frame(g);
         u_.end_frame(g);
         surface_.end_frame(g);
         state_.end_frame(g);
     }
+    if (filtered_indirect) indirect_.end_frame(g);
     written_last_frame_ = filtered && g.compiled();
+    indirect_written_last_frame_ = written_last_frame_ && filtered_indirect;
 }
 
 rt::Result<std::vector<uint8_t>> TemporalHistory::download(vk::Context& ctx, const std::string& name,
@@ -55,9 +75,10 @@ rt::Result<std::vector<uint8_t>> TemporalHistory::download(vk::Context& ctx, con
                                       : name == "temporal.u"       ? &u_
                                       : name == "temporal.surface" ? &surface_
                                       : name == "temporal.state"   ? &state_
+                                      : name == "temporal.indirect" ? &indirect_
                                                                    : nullptr;
     if (!h) return rt::Error{rt::str("temporal: no history image '", name, "'")};
-    if (!written_last_frame_) return rt::Error{rt::str("temporal: '", name, "' was not written by the last frame")};
+    if (!(h == &indirect_ ? indirect_written_last_frame_ : written_last_frame_)) return rt::Error{rt::str("temporal: '", name, "' was not written by the last frame")};
     const graph::ResourceState st = h->previous().state;   // after end_frame the just-written image is "previous"
     format = h->previous_image().format();
     return vk::download_image(ctx, h->previous_image(), st.layout, st.stage, st.access);
@@ -121,7 +142,52 @@ rt::Result<TemporalImages> add_temporal(graph::FrameGraph& g, PassEnv& env, cons
             cmd.push(tp);
             cmd.dispatch_threads(tp.width, tp.height);
         });
-    return TemporalImages{d.out_s, d.out_u, d.out_state};
+    return TemporalImages{d.out_s, d.out_u, d.out_state, h.surface.previous, h.state.previous};
+}
+
+rt::Result<ImageHandle> add_temporal_indirect(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb, ImageHandle indirect,
+                                              const TemporalImages& ti, TemporalHistory& history,
+                                              const TemporalOptions& options) {
+    GL_TRY_ASSIGN(const vk::Pipeline* p, env.pipelines.compute("temporal/temporal_indirect.comp"));
+    GL_TRY(history.reserve_indirect(env.ctx));
+    shared::TemporalParams tp = options.params;
+    tp.history_valid = history.indirect_valid() ? 1u : 0u;
+    tp.width = g.output_width();
+    tp.height = g.output_height();
+    const graph::PersistentImage::Handles h = history.import_indirect(g);
+    struct Data {
+        ImageHandle indirect, ids, normal, motion, state, prev_surface, prev_state, prev_indirect, out;
+    };
+    const Data& d = g.add_pass<Data>(
+        "temporal-indirect",
+        [&](graph::Builder& b, Data& d) {
+            d.indirect = b.read(indirect, Access::storage_read_compute);
+            d.ids = b.read(gb.ids, Access::storage_read_compute);
+            d.normal = b.read(gb.normal, Access::storage_read_compute);
+            d.motion = b.read(gb.motion, Access::storage_read_compute);
+            d.state = b.read(ti.state, Access::storage_read_compute);
+            d.prev_surface = b.read(ti.prev_surface, Access::storage_read_compute);
+            d.prev_state = b.read(ti.prev_state, Access::storage_read_compute);
+            d.prev_indirect = b.read(h.previous, Access::storage_read_compute);
+            d.out = b.write(h.current, Access::storage_write_compute);
+        },
+        [p, tp](graph::PassContext& pc, const Data& d) {
+            vk::Cmd& cmd = pc.cmd();
+            cmd.bind(*p);
+            cmd.bindings(vk::Bindings()
+                             .storage_image(0, pc.view(d.indirect))
+                             .storage_image(1, pc.view(d.ids))
+                             .storage_image(2, pc.view(d.normal))
+                             .storage_image(3, pc.view(d.motion))
+                             .storage_image(4, pc.view(d.state))
+                             .storage_image(5, pc.view(d.prev_surface))
+                             .storage_image(6, pc.view(d.prev_state))
+                             .storage_image(7, pc.view(d.prev_indirect))
+                             .storage_image(8, pc.view(d.out)));
+            cmd.push(tp);
+            cmd.dispatch_threads(tp.width, tp.height);
+        });
+    return d.out;
 }
 
 }  // namespace render::passes

@@ -11,6 +11,12 @@
 // History fix: while n <= fix_frames (a pixel just disoccluded, reset or starting), what enters the mean is not the
 // pixel's own S and U but their average over the 3x3 neighbours of the same surface (same instance, depth, normal),
 // so a pixel that lost its history does not stand out as noise for the next frames.
+// The final indirect (temporal.indirect, optional): after the ratio denoise, the shadowed indirect light is
+// accumulated through the same taps, clamped to its own 3x3 neighbourhood, with no history fix (the denoise already
+// averaged it spatially). While the pixel's S and U history is still shorter than its cap (starting, reset,
+// disoccluded) the denoised value already holds everything the frames since the restart know, so the final indirect
+// restarts with it (averaging the earlier, noisier frames in would only add their noise); once S and U run at the
+// cap (an exponential window) the final indirect accumulates on top with its own length, capped at max_history.
 #ifndef GRID_SHARED_TEMPORAL_H
 #define GRID_SHARED_TEMPORAL_H
 #include "color.h"
@@ -71,6 +77,14 @@ GRID_FN uint temporal_length(TemporalParams tp, bool kept, uint previous_length)
 // The running mean's update: the current value with weight 1/n.
 GRID_FN vec3 temporal_blend(vec3 history, vec3 current, uint length) {
     return mix(history, current, 1.0f / float(max(length, 1u)));
+}
+
+// The final indirect's history length from the length the S and U filter gave the pixel this frame and the final
+// indirect's own length last frame: 1 (restart) without valid history (history_valid = 0: first frame, option just
+// switched on) or while S and U are below their cap (max_history 1: never accumulates).
+GRID_FN uint temporal_indirect_length(TemporalParams tp, uint state_length, uint previous_length) {
+    if (tp.history_valid == 0u || state_length < max(tp.max_history, 2u)) return 1u;
+    return min(previous_length + 1u, tp.max_history);
 }
 
 GRID_SHARED_END

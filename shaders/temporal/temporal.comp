@@ -28,13 +28,7 @@ layout(set = 0, binding = 13, rgba32f) uniform writeonly image2D out_surface;
 layout(set = 0, binding = 14, rgba32ui) uniform writeonly uimage2D out_state;
 layout(push_constant, scalar) uniform Push { TemporalParams tp; } pc;
 
-bool inside(ivec2 t) { return t.x >= 0 && t.y >= 0 && t.x < int(pc.tp.width) && t.y < int(pc.tp.height); }
-
-bool tap_ok(ivec2 t, uint instance, vec3 n, float z) {
-    if (!inside(t)) return false;
-    vec4 ps = imageLoad(prev_surface, t);
-    return temporal_tap_ok(pc.tp, instance, n, z, imageLoad(prev_state, t).x, ps.xyz, ps.w);
-}
+#include "temporal/reproject.glsl"
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -51,31 +45,20 @@ void main() {
     vec3 n = imageLoad(g_normal, p).xyz;
     vec4 m = imageLoad(g_motion, p);
     vec2 q = vec2(p) + vec2(0.5) + m.xy;   // last frame's pixel coordinates of this surface point
-    bool kept = false;
+    float current_splat = luminance(imageLoad(splat, p).rgb);
+    ivec2 base, nearest;
+    vec4 w;
+    float wsum;
+    bool kept = reproject(q, instance, n, m.w, base, w, wsum, nearest);
     uint previous_length = 0u;
-    float previous_splat = 0.0, current_splat = luminance(imageLoad(splat, p).rgb);
+    float previous_splat = 0.0;
     vec3 hs = vec3(0.0), hu = vec3(0.0);
-    if (pc.tp.history_valid != 0u && tap_ok(ivec2(floor(q)), instance, n, m.w)) {
-        uvec4 ps = imageLoad(prev_state, ivec2(floor(q)));
+    if (kept) {
+        uvec4 ps = imageLoad(prev_state, nearest);
         previous_length = ps.y;
         previous_splat = uintBitsToFloat(ps.z);
-        vec2 o = q - vec2(0.5);
-        ivec2 base = ivec2(floor(o));
-        vec2 f = o - vec2(base);
-        float wsum = 0.0;
-        for (uint i = 0u; i < 4u; ++i) {
-            ivec2 t = base + ivec2(int(i & 1u), int(i >> 1u));
-            if (!tap_ok(t, instance, n, m.w)) continue;
-            float w = temporal_bilinear(f, i);
-            hs += w * imageLoad(prev_s, t).rgb;
-            hu += w * imageLoad(prev_u, t).rgb;
-            wsum += w;
-        }
-        kept = wsum > 1e-4;
-        if (kept) {
-            hs /= wsum;
-            hu /= wsum;
-        }
+        TEMPORAL_GATHER(hs, prev_s, base, w, wsum);
+        TEMPORAL_GATHER(hu, prev_u, base, w, wsum);
     }
     if (kept && temporal_light_reset(pc.tp, previous_splat, current_splat)) kept = false;
     // The current 3x3 neighbourhood: statistics of every surface pixel (the clamp) and the mean over the pixels of

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "ecs/components/camera.h"
 #include "ecs/components/transform.h"
@@ -142,25 +143,49 @@ protected:
 };
 
 // Static scene: the error against the converged mean falls with frames; at 16 frames it is at most half the
-// single-frame error (temporal off; the mean of 4 frames' errors, each frame's error being itself noisy).
-TEST_F(TemporalStatistics, VarianceFallsWithFrames) {
-    const rt::Image& ref = reference(ctx());
-    const std::vector<uint8_t> mask = geometry_mask(ids(ctx()));
-    Sequence off(ctx(), k_small, k_small, settings(false));
-    move_light(off.scene(), k_light_offset);
-    double single = 0;
-    for (int f = 0; f < 4; ++f) single += test::masked_relmse(off.next({"indirect"}).images.at("indirect"), ref, mask) / 4;
-    Sequence seq(ctx(), k_small, k_small, settings(true));
-    move_light(seq.scene(), k_light_offset);
-    std::vector<double> err;
-    for (int f = 0; f < 16; ++f) err.push_back(test::masked_relmse(seq.next({"indirect"}).images.at("indirect"), ref, mask));
-    std::string trace = "single frame " + std::to_string(single) + "; temporal:";
-    for (double e : err) trace += " " + std::to_string(e);
-    RecordProperty("relmse_by_frame", trace);
-    std::printf("relmse: %s\n", trace.c_str());
-    EXPECT_LT(err[3], single) << trace;
-    EXPECT_LT(err[15], err[3]) << trace;
-    EXPECT_LE(err[15], 0.5 * single) << trace;
+// single-frame error (temporal off; the mean of 4 frames' errors, each frame's error being itself noisy). With
+// temporal.indirect the same holds, and accumulating the final indirect on top lowers the 16-frame error further.
+class TemporalVariance : public TemporalStatistics {
+protected:
+    double single_frame_error() {
+        static double single = -1;
+        if (single >= 0) return single;
+        Sequence off(ctx(), k_small, k_small, settings(false));
+        move_light(off.scene(), k_light_offset);
+        const std::vector<uint8_t> mask = geometry_mask(ids(ctx()));
+        single = 0;
+        for (int f = 0; f < 4; ++f)
+            single += test::masked_relmse(off.next({"indirect"}).images.at("indirect"), reference(ctx()), mask) / 4;
+        return single;
+    }
+    // The error of each of 16 frames with temporal on (and temporal.indirect as given).
+    std::vector<double> errors(bool indirect, const char* label) {
+        const rt::Image& ref = reference(ctx());
+        const std::vector<uint8_t> mask = geometry_mask(ids(ctx()));
+        rt::Settings s = settings(true);
+        EXPECT_TRUE(s.set("temporal.indirect", indirect ? "on" : "off").ok());
+        Sequence seq(ctx(), k_small, k_small, s);
+        move_light(seq.scene(), k_light_offset);
+        std::vector<double> err;
+        for (int f = 0; f < 16; ++f) err.push_back(test::masked_relmse(seq.next({"indirect"}).images.at("indirect"), ref, mask));
+        std::string trace = "single frame " + std::to_string(single_frame_error()) + "; temporal:";
+        for (double e : err) trace += " " + std::to_string(e);
+        RecordProperty(label, trace);
+        std::printf("%s: %s\n", label, trace.c_str());
+        const double single = single_frame_error();
+        EXPECT_LT(err[3], single) << trace;
+        EXPECT_LT(err[15], err[3]) << trace;
+        EXPECT_LE(err[15], 0.5 * single) << trace;
+        return err;
+    }
+};
+
+TEST_F(TemporalVariance, FallsWithFrames) { errors(false, "relmse_by_frame"); }
+
+TEST_F(TemporalVariance, FallsFurtherWithTheFinalIndirectAccumulated) {
+    const std::vector<double> su_only = errors(false, "relmse_by_frame");
+    const std::vector<double> with_indirect = errors(true, "relmse_by_frame_indirect");
+    EXPECT_LT(with_indirect[15], su_only[15]);
 }
 
 // Light moved at frame 8: no ghost of the old lighting. By frame 12 the error against the new reference is within
@@ -168,36 +193,67 @@ TEST_F(TemporalStatistics, VarianceFallsWithFrames) {
 // sequence that had the light there from the start, at its frame 4 (the same history length), so what the reset
 // leaves is no worse than a cold start. One frame's error is itself noisy (about 25 % from frame to frame here):
 // each figure is the mean over 4 independent runs (sequences started 1000 frames apart).
-TEST_F(TemporalStatistics, MovedLightLeavesNoGhost) {
-    const rt::Image& ref = reference(ctx());
-    const std::vector<uint8_t> mask = geometry_mask(ids(ctx()));
+struct MovedLight {
+    double e7 = 0, e12 = 0, steady = 0, cold = 0;
+    std::string text() const {
+        return "frame 7 " + std::to_string(e7) + ", frame 12 " + std::to_string(e12) + ", frames 20-23 " +
+               std::to_string(steady) + ", cold start frame 4 " + std::to_string(cold);
+    }
+};
+
+MovedLight moved_light(render::vk::Context& ctx, const rt::Image& ref, const std::vector<uint8_t>& mask, bool indirect) {
+    rt::Settings s = settings(true);
+    EXPECT_TRUE(s.set("temporal.indirect", indirect ? "on" : "off").ok());
     constexpr int runs = 4;
-    double e7 = 0, e12 = 0, e_steady = 0, e_cold = 0;
+    MovedLight m;
     for (int r = 0; r < runs; ++r) {
         const uint64_t first = 1000u * uint64_t(r + 1);
-        Sequence cold(ctx(), k_small, k_small, settings(true), first);
+        Sequence cold(ctx, k_small, k_small, s, first);
         move_light(cold.scene(), k_light_offset);
         for (int f = 0; f < 5; ++f) {
             const double e = test::masked_relmse(cold.next({"indirect"}).images.at("indirect"), ref, mask);
-            if (f == 4) e_cold += e / runs;
+            if (f == 4) m.cold += e / runs;
         }
-        Sequence seq(ctx(), k_small, k_small, settings(true), first);
+        Sequence seq(ctx, k_small, k_small, s, first);
         for (int f = 0; f < 24; ++f) {
             if (f == 8) move_light(seq.scene(), k_light_offset);
             const double e = test::masked_relmse(seq.next({"indirect"}).images.at("indirect"), ref, mask);
-            if (f == 7) e7 += e / runs;
-            if (f == 12) e12 += e / runs;
-            if (f >= 20) e_steady += e / (4 * runs);
+            if (f == 7) m.e7 += e / runs;
+            if (f == 12) m.e12 += e / runs;
+            if (f >= 20) m.steady += e / (4 * runs);
         }
     }
-    const std::string figures = "frame 7 " + std::to_string(e7) + ", frame 12 " + std::to_string(e12) +
-                                ", frames 20-23 " + std::to_string(e_steady) + ", cold start frame 4 " +
-                                std::to_string(e_cold);
-    RecordProperty("relmse", figures);
-    std::printf("moved light: %s\n", figures.c_str());
-    EXPECT_GT(e7, 10.0 * e12) << "the move must change the image for the test to mean anything: " << figures;
-    EXPECT_LE(e12, 1.5 * e_steady) << figures;
-    EXPECT_LE(e12, 1.5 * e_cold) << figures;
+    std::printf("moved light%s: %s\n", indirect ? " (temporal.indirect)" : "", m.text().c_str());
+    EXPECT_GT(m.e7, 10.0 * m.e12) << "the move must change the image for the test to mean anything: " << m.text();
+    return m;
+}
+
+class TemporalMovedLight : public TemporalStatistics {
+protected:
+    const MovedLight& shadow_terms_only() {
+        static std::optional<MovedLight> m;
+        if (!m) m = moved_light(ctx(), reference(ctx()), geometry_mask(ids(ctx())), false);
+        return *m;
+    }
+};
+
+TEST_F(TemporalMovedLight, LeavesNoGhost) {
+    const MovedLight& m = shadow_terms_only();
+    RecordProperty("relmse", m.text());
+    EXPECT_LE(m.e12, 1.5 * m.steady) << m.text();
+    EXPECT_LE(m.e12, 1.5 * m.cold) << m.text();
+}
+
+// temporal.indirect: its steady state is lower (the final indirect averages more frames), so 4 frames after the
+// reset cannot be within 1.5x of it; what must hold is no ghost (within 1.5x of a cold start with the option) and a
+// recovery no slower than without the option (within 1.5x of the S and U filter's own steady state).
+TEST_F(TemporalMovedLight, LeavesNoGhostInTheAccumulatedIndirect) {
+    const MovedLight& su = shadow_terms_only();
+    const MovedLight m = moved_light(ctx(), reference(ctx()), geometry_mask(ids(ctx())), true);
+    RecordProperty("relmse_indirect", m.text());
+    EXPECT_LE(m.e12, 1.5 * m.cold) << m.text();
+    EXPECT_LE(m.e12, 1.5 * su.steady) << m.text() << "; without the option: " << su.text();
+    EXPECT_LT(m.steady, su.steady) << m.text() << "; without the option: " << su.text();
 }
 
 // Per pixel, where the surface was last frame (nearest pixel), or (-1, -1) off screen.
@@ -285,14 +341,56 @@ TEST_F(TemporalMotion, UncoveredPixelsTakeNoHistoryFromTheOccluder) {
     EXPECT_GT(uncovered, 20u) << "the block must uncover pixels for the test to mean anything";
 }
 
-// The GPU pass against its CPU mirror fed the GPU's inputs of every frame (G-buffer, S and U before the filter),
-// over a camera pan: S and U agree to float rounding, the history lengths exactly.
+// temporal.indirect with the occluder moving: wherever the shadow history restarts (length 1: uncovered,
+// disoccluded) the final indirect is this frame's denoised value exactly (its own length, alpha, 1), and the
+// uncovered pixels are among them; elsewhere, once S and U run at their cap, it accumulates.
+TEST_F(TemporalMotion, AccumulatedIndirectRestartsWithTheShadowHistory) {
+    rt::Settings s = settings(true);
+    ASSERT_TRUE(s.set("temporal.indirect", "on").ok());
+    Sequence seq(ctx(), 48, 48, s);
+    const ecs::Entity block = named(seq.scene(), "tall-block");
+    std::vector<std::string> exports = k_motion_exports;
+    exports.insert(exports.end(), {"indirect.denoised", "temporal.indirect"});
+    render::FrameOutputs prev = seq.next(exports);
+    size_t restarted = 0, accumulated = 0;
+    for (int f = 1; f < 6; ++f) {
+        seq.scene().registry.patch<ecs::Transform>(block, [](ecs::Transform& t) { t.position.x -= 0.03f; });
+        render::FrameOutputs cur = seq.next(exports);
+        const rt::Image& state = cur.images.at("temporal.state");
+        const rt::Image& denoised = cur.images.at("indirect.denoised");
+        const rt::Image& acc = cur.images.at("temporal.indirect");
+        const rt::Image& ids = cur.images.at("gbuffer.ids");
+        size_t mismatched = 0;
+        for (size_t p = 0; p < size_t(ids.width) * ids.height; ++p) {
+            if (ids.rgba[p * 4] == 0.0f) continue;
+            const bool fresh = state.rgba[p * 4 + 1] <= 1.0f;
+            bool same = acc.rgba[p * 4 + 3] == 1.0f;
+            for (int c = 0; c < 3; ++c) same = same && acc.rgba[p * 4 + c] == denoised.rgba[p * 4 + c];
+            if (fresh) {
+                ++restarted;
+                mismatched += !same;
+            } else {
+                accumulated += !same;
+            }
+        }
+        EXPECT_EQ(mismatched, 0u) << "frame " << f;
+        prev = std::move(cur);
+    }
+    EXPECT_GT(restarted, 20u) << "the block must uncover pixels for the test to mean anything";
+    EXPECT_GT(accumulated, 1000u) << "pixels that keep history must take the accumulated indirect";
+}
+
+// The GPU passes against their CPU mirror fed the GPU's inputs of every frame (G-buffer, S and U before the filter,
+// the denoised indirect), over a camera pan, temporal.indirect on: S, U and the accumulated indirect agree to float
+// rounding, the history lengths exactly.
 TEST_F(TemporalMotion, GpuMatchesTheMirror) {
-    Sequence seq(ctx(), 40, 36, settings(true));
+    rt::Settings s = settings(true);
+    ASSERT_TRUE(s.set("temporal.indirect", "on").ok());
+    Sequence seq(ctx(), 40, 36, s);
     render::cpu::TemporalHistoryCpu history;
-    const std::vector<std::string> exports = {"gbuffer.ids",    "gbuffer.position", "gbuffer.normal", "gbuffer.motion",
-                                              "shadow.s",       "shadow.u",         "temporal.s",     "temporal.u",
-                                              "temporal.state", "indirect.unshadowed"};
+    const std::vector<std::string> exports = {
+        "gbuffer.ids", "gbuffer.position", "gbuffer.normal", "gbuffer.motion",      "shadow.s",          "shadow.u",
+        "temporal.s",  "temporal.u",       "temporal.state", "indirect.unshadowed", "indirect.denoised", "temporal.indirect"};
     for (int f = 0; f < 6; ++f) {
         if (f > 0) turn_camera(seq.scene(), 0.7f);
         const render::FrameOutputs o = seq.next(exports);
@@ -305,17 +403,23 @@ TEST_F(TemporalMotion, GpuMatchesTheMirror) {
         const render::passes::TemporalOptions to = render::passes::temporal_options(seq.snapshot());
         shared::TemporalParams tp = to.params;
         tp.lights_changed = f == 0 ? 1u : 0u;   // the LGH is built on the first frame only
-        render::cpu::cpu_temporal(g, seq.snapshot().camera.view_proj, o.images.at("indirect.unshadowed"), su, history, tp);
+        render::cpu::TemporalHistoryCpu next = render::cpu::cpu_temporal(
+            g, seq.snapshot().camera.view_proj, o.images.at("indirect.unshadowed"), su, history, tp);
+        rt::Image indirect = o.images.at("indirect.denoised");
+        render::cpu::cpu_temporal_indirect(g, indirect, history, next, tp);
+        history = std::move(next);
         const rt::Image& gs = o.images.at("temporal.s");
         const rt::Image& gu = o.images.at("temporal.u");
+        const rt::Image& gi = o.images.at("temporal.indirect");
         const rt::Image& gstate = o.images.at("temporal.state");
-        size_t length_mismatch = 0, kept = 0;
+        size_t length_mismatch = 0, kept = 0, indirect_changed = 0;
         double max_rel = 0;
         for (size_t p = 0; p < size_t(gs.width) * gs.height; ++p) {
             length_mismatch += gstate.rgba[p * 4 + 1] != history.state.rgba[p * 4 + 1];
             kept += history.state.rgba[p * 4 + 1] > 1.0f;
-            for (int c = 0; c < 3; ++c)
-                for (const auto& [a, b] : {std::pair{&gs, &su.s}, std::pair{&gu, &su.u}}) {
+            indirect_changed += gi.rgba[p * 4] != o.images.at("indirect.denoised").rgba[p * 4];
+            for (int c = 0; c < 4; ++c)
+                for (const auto& [a, b] : {std::pair{&gs, &su.s}, std::pair{&gu, &su.u}, std::pair{&gi, &indirect}}) {
                     const double x = a->rgba[p * 4 + c], y = b->rgba[p * 4 + c];
                     max_rel = std::max(max_rel, std::abs(x - y) / std::max({std::abs(x), std::abs(y), 1e-6}));
                 }
@@ -325,16 +429,24 @@ TEST_F(TemporalMotion, GpuMatchesTheMirror) {
         if (f > 0) {
             EXPECT_GT(kept, size_t(gs.width) * gs.height / 2) << "frame " << f;
         }
+        // S and U reach their cap (4) at frame 3: from then on the final indirect accumulates; before, it restarts.
+        if (f >= 3) {
+            EXPECT_GT(indirect_changed, size_t(gs.width) * gs.height / 2) << "frame " << f << ": the history must act";
+        } else {
+            EXPECT_EQ(indirect_changed, 0u) << "frame " << f << ": S and U below their cap";
+        }
     }
 }
 
-// temporal = off: no temporal pass in the plan; auto: none on the first frame, one from the second on.
+// temporal = off: no temporal pass in the plan; auto: none on the first frame, one from the second on; the
+// temporal-indirect pass only with temporal.indirect on and the temporal pass running.
 TEST_F(TemporalMotion, OffRunsNothing) {
-    auto has_temporal = [](const render::FrameOutputs& o) {
+    auto has_pass = [](const render::FrameOutputs& o, const std::string& name) {
         for (const auto& p : o.passes)
-            if (p.name == "temporal") return true;
+            if (p.name == name) return true;
         return false;
     };
+    auto has_temporal = [&](const render::FrameOutputs& o) { return has_pass(o, "temporal"); };
     Sequence off(ctx(), 16, 16, settings(false));
     EXPECT_FALSE(has_temporal(off.next()));
     EXPECT_FALSE(has_temporal(off.next()));
@@ -342,7 +454,14 @@ TEST_F(TemporalMotion, OffRunsNothing) {
     ASSERT_TRUE(s.set("temporal", "auto").ok());
     Sequence aut(ctx(), 16, 16, s);
     EXPECT_FALSE(has_temporal(aut.next()));
-    EXPECT_TRUE(has_temporal(aut.next()));
+    const render::FrameOutputs second = aut.next();
+    EXPECT_TRUE(has_temporal(second));
+    EXPECT_FALSE(has_pass(second, "temporal-indirect")) << "temporal.indirect is off by default";
+    rt::Settings with_indirect = s;
+    ASSERT_TRUE(with_indirect.set("temporal.indirect", "on").ok());
+    Sequence ind(ctx(), 16, 16, with_indirect);
+    EXPECT_FALSE(has_pass(ind.next(), "temporal-indirect")) << "no temporal pass on the first frame: nothing to add to";
+    EXPECT_TRUE(has_pass(ind.next(), "temporal-indirect"));
     ASSERT_TRUE(s.set("lgh.shadows", "off").ok());
     Sequence unshadowed(ctx(), 16, 16, s);
     unshadowed.next();
