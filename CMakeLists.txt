@@ -22,6 +22,7 @@ option(GRIDLIGHT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(GRIDLIGHT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies ASan + UBSan)" OFF)
 option(GRIDLIGHT_BUILD_TESTS "Build the tests" ON)
 option(GRIDLIGHT_BUILD_EDITOR "Build the editor (GLFW + Dear ImGui)" ON)
+option(GRIDLIGHT_BUILD_EXAMPLES "Build the programs of examples/ (they embed gridlight through its public API)" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/CompilerOptions.cmake)
@@ -35,6 +36,13 @@ add_subdirectory(runtime/cli)
 if(GRIDLIGHT_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()
+
+if(GRIDLIGHT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# `cmake --install`: libraries, headers and the gridlight CMake package (find_package(gridlight)).
+include(cmake/InstallGridlight.cmake)
 
 if(GRIDLIGHT_BUILD_TESTS)
   enable_testing()

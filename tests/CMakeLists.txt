@@ -30,7 +30,7 @@ endif()
 endfunction()
 
 add_subdirectory(support)
-foreach(area unit stats mirror golden stiff fuzz catalogue editor)
+foreach(area unit stats mirror golden stiff fuzz catalogue editor reliability package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
