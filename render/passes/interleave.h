@@ -4,7 +4,7 @@
 //                       the splat (per-instance tile: the vertex shader moves each quad into its light's tile) and
 //                       the shadow trace then run on it
 //   interleave-merge    the de-interleaved splat, S and U back in screen order
-//   interleave-filter   a geometry-aware separable Gaussian (17 taps, sigma 3) over them with the same weights: the
+//   interleave-filter   a geometry-aware separable Gaussian (9 taps, sigma 1.25) over them with the same weights: the
 //                       walk from the centre stops at the first depth or normal discontinuity; on albedo-
 //                       demodulated values (remodulated by the centre's albedo); before the ratio denoise
 // With interleave = 1 none of these passes exists and the frame is exactly the non-interleaved one.

@@ -4,7 +4,7 @@
 // (splat, S, U) with the same weights: from the centre the walk along the axis stops at the first pair of
 // neighbours with a depth or normal discontinuity (shared/lgh_splat.h); weights renormalised by their sum.
 // On albedo-demodulated values, modulated again by the centre's albedo; pixels without geometry or albedo keep
-// their value. Bounded: 2 x 8 taps.
+// their value. Bounded: 2 x 4 taps.
 #include "shared/lgh_splat.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -154,27 +154,25 @@ GRID_FN uint interleave_pixel_tile(InterleaveLayout l, uvec2 d) { return (d.y / 
 // The factor of a light's contribution: n^2 (exactly 1 when n = 1).
 GRID_FN float interleave_scale(uint n) { return float(n * n); }
 
-// The geometry-aware filter after re-interleaving: a separable Gaussian (sigma 3, 17 taps) whose walk from the
-// centre along each axis stops at the first pair of neighbours with a discontinuity between them.
-GRID_CONST int k_interleave_filter_radius = 8;
+// The geometry-aware filter after re-interleaving: a separable Gaussian (sigma 1.25 px, 9 taps) whose walk from the
+// centre along each axis stops at the first pair of neighbours with a discontinuity between them. The width is
+// measured (`gridlight bench interleave`, cornell ~100K VPLs, 4x4, relmse vs IR with visibility over n = 1's, one
+// frame): sigma 1.0 / 1.25 / 1.5 / 2.0 / 3.0 gave 1.33 / 1.15 / 1.24 / 1.65 / 2.36 at 640x360 (0.89 / 0.91 at
+// 256^2 for 1.25 / 1.5): the error of the wider kernels is blur of the steep near-field light at edges and corners,
+// not the n x n pattern. Weighting the n tile phases equally instead (each phase its own mean) was worse at every
+// width (2.9-3.1), as the phases reached only by far taps then count fully.
+GRID_CONST int k_interleave_filter_radius = 4;
 
 GRID_FN float interleave_filter_tap(int k) {
     int a = abs(k);
     if (a == 0) return 1.0f;
-    if (a == 1) return 0.945959f;
-    if (a == 2) return 0.800737f;
-    if (a == 3) return 0.606531f;
-    if (a == 4) return 0.411112f;
-    if (a == 5) return 0.249352f;
-    if (a == 6) return 0.135335f;
-    if (a == 7) return 0.065729f;
-    if (a == 8) return 0.028566f;
+    if (a == 1) return 0.726149f;
+    if (a == 2) return 0.278037f;
+    if (a == 3) return 0.056135f;
+    if (a == 4) return 0.005976f;
     return 0.0f;
 }
 
-// The filter works on albedo-demodulated values (irradiance-like: texture and wall colours do not blur into their
-// neighbours, and a black emitter stays black): v / albedo per channel, 0 where a channel's albedo is 0; the
-// result is modulated by the centre's albedo again. Only receivers with geometry and some albedo take part.
 GRID_FN bool interleave_filter_receiver(float position_w, vec3 albedo) {
     return position_w > 0.0f && max(albedo.x, max(albedo.y, albedo.z)) > 0.0f;
 }
