@@ -34,12 +34,13 @@ namespace {
 
 const char* k_usage =
     "usage: gridlight-editor [SCENE] [--script FILE] [--frame-log FILE] [--set key=value]... [--progressive N]\n"
-    "                        [--validation] [--sync-validation]\n"
+    "                        [--viewport WxH] [--validation] [--sync-validation]\n"
     "  SCENE              a built-in scene name, a .json scene file or a .gltf/.glb file (default cornell)\n"
     "  --script FILE      replay UI actions through injected input, then exit (see editor/script.h)\n"
     "  --frame-log FILE   write one JSON line per rendered frame (passes, culled, imported, counters)\n"
     "  --set key=value    a render setting (gridlight render --help-settings), saved with the scene\n"
     "  --progressive N    frames of refinement after each change (default 8)\n"
+    "  --viewport WxH     size of the rendered frame in the window (default 544x408; 64x64 to 752x548)\n"
     "  --validation       Vulkan validation layer on; any message makes the exit code 1\n"
     "  --sync-validation  also synchronization validation\n";
 
@@ -62,18 +63,6 @@ struct ImGuiSession {
         if (context) ImGui::DestroyContext();
     }
 };
-
-ecs::Entity first_light(const rt::Scene& s) {
-    ecs::Entity found = ecs::null;
-    s.registry.each_entity([&](ecs::Entity e) {
-        if (found != ecs::null) return;
-        const auto& r = s.registry;
-        if (r.all_of<ecs::PointLight>(e) || r.all_of<ecs::SpotLight>(e) || r.all_of<ecs::AreaLight>(e) ||
-            r.all_of<ecs::DirectionalLight>(e))
-            found = e;
-    });
-    return found;
-}
 
 int fail(const std::string& message) {
     std::fprintf(stderr, "gridlight-editor: %s\n", message.c_str());
@@ -121,6 +110,20 @@ bool parse_options(int argc, char** argv, AppOptions& o, int& code) {
                 return false;
             }
             o.progressive = int(n);
+        } else if (a == "--viewport") {
+            const char* v = value("--viewport");
+            if (!v) return false;
+            int w = 0, h = 0;
+            char tail = 0;
+            if (std::sscanf(v, "%dx%d%c", &w, &h, &tail) != 2 || w < 64 || h < 64 || w > o.width - 400 ||
+                h > o.height - 100) {
+                std::fprintf(stderr, "gridlight-editor: --viewport '%s': expected WxH with 64 <= W <= %d, 64 <= H <= %d\n", v,
+                             o.width - 400, o.height - 100);
+                code = 2;
+                return false;
+            }
+            o.view_w = w;
+            o.view_h = h;
         } else if (a == "--validation") {
             o.validation = true;
         } else if (a == "--sync-validation") {
@@ -158,6 +161,8 @@ int run_app(const AppOptions& opt) {
     EditorState st;
     st.scene_arg = opt.scene;
     st.progressive_frames = opt.progressive;
+    st.view_w = opt.view_w;
+    st.view_h = opt.view_h;
     {
         auto scene = rt::load_scene(opt.scene);
         if (!scene) return fail(scene.error().message);
@@ -168,6 +173,7 @@ int run_app(const AppOptions& opt) {
         if (!s) return fail(s.error().message);
     }
     st.selected = first_light(st.scene);
+    st.history.reset(st.scene);
     st.save_path = opt.scene.size() > 5 && opt.scene.substr(opt.scene.size() - 5) == ".json" ? opt.scene
                                                                                             : "out/" + opt.scene + ".json";
 

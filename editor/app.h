@@ -14,6 +14,7 @@ struct AppOptions {
     bool sync_validation = false;  // --sync-validation: also synchronization validation
     int progressive = 8;           // --progressive N: frames of refinement after a change
     int width = 1152, height = 648;
+    int view_w = 544, view_h = 408;      // --viewport WxH: the rendered frame's size (tests use smaller, faster ones)
 };
 
 // Parses argv; returns false (and prints the reason or the usage) when the program should exit with `code`.

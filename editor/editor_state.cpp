@@ -1,10 +1,24 @@
 #include "editor/editor_state.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
 
+#include "ecs/components/area_light.h"
+#include "ecs/components/directional_light.h"
+#include "ecs/components/point_light.h"
+#include "ecs/components/spot_light.h"
+#include "editor/viewer_overlay.h"
 #include "render/gpu_renderer.h"
+#include "render/vk/context.h"
+#include "runtime/log.h"
 #include "runtime/scene/scene_file.h"
 #include "shared/color.h"
 
@@ -13,7 +27,8 @@ namespace editor {
 const std::vector<std::string>& stage_names() {
     static const std::vector<std::string> names = {
         "final",          "gbuffer.normal", "gbuffer.albedo", "gbuffer.depth",       "direct",
-        "indirect",       "indirect.unshadowed", "shadow.s",  "shadow.u",            "terrain.gi"};
+        "indirect",       "indirect.unshadowed", "shadow.s",  "shadow.u",            "terrain.gi",
+        "vpls",           "lgh"};
     return names;
 }
 
@@ -22,6 +37,9 @@ namespace {
 // The stages this frame's graph has (the renderer refuses to export one it does not have).
 std::vector<std::string> stages_of(const render::FrameSnapshot& snap) {
     std::vector<std::string> s = {"final", "gbuffer.normal", "gbuffer.albedo", "gbuffer.depth"};
+    const std::string gi0 = snap.gi();
+    if ((gi0 == "ir" || gi0 == "lgh") && !snap.emitters.empty()) s.push_back("vpls");
+    if (gi0 == "lgh" && !snap.emitters.empty()) s.push_back("lgh");
     if (!snap.lights.empty()) s.push_back("direct");
     const std::string gi = snap.gi();
     if ((gi == "ir" || gi == "lgh") && !snap.emitters.empty()) {
@@ -47,19 +65,30 @@ rt::Result<bool> render_if_needed(EditorState& st) {
     render::ExtractRequest req;
     req.width = st.view_w;
     req.height = st.view_h;
-    req.frame = st.frame_index;
+    req.frame = st.sequence_frame;
     req.time = 0.0;   // the editor holds the animation still: edits are what changes
     GL_TRY_ASSIGN(render::FrameSnapshot snap, st.extractor.extract(st.scene, req));
     st.available = stages_of(snap);
-    if (std::find(st.available.begin(), st.available.end(), st.stage) == st.available.end()) st.stage = "final";
+    if (!stage_available(st.available, st.stage)) st.stage = "final";
     render::FrameRequest fr;
     fr.exports.push_back("final.ldr");
-    if (st.stage != "final") fr.exports.push_back(st.stage);
+    if (is_overlay_stage(st.stage)) {
+        if (stage_available(st.available, st.stage)) fr.exports.push_back(st.stage);
+    } else if (st.stage != "final") {
+        fr.exports.push_back(st.stage);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     GL_TRY_ASSIGN(st.last, st.renderer->render(snap, fr));
     st.last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     st.have_frame = true;
+    st.camera = snap.camera;
+    st.camera_forward = snap.camera_forward;
+    st.scene_radius = snap.scene_radius;
+    st.have_camera = true;
+    st.last_snapshot = std::make_shared<render::FrameSnapshot>(std::move(snap));
+    st.error_map_valid = false;   // a new frame: the heat map of the old one is stale
     st.frame_index++;
+    st.sequence_frame++;
     st.frames_rendered++;
     if (st.dirty) {
         st.dirty = false;
@@ -76,12 +105,12 @@ rt::Result<bool> render_if_needed(EditorState& st) {
 void update_viewport_pixels(EditorState& st) {
     if (!st.have_frame) return;
     const rt::Image* im = nullptr;
-    std::string shown = st.stage;
-    if (st.stage == "final") {
+    std::string shown = is_overlay_stage(st.stage) ? std::string("final") : st.stage;
+    if (shown == "final") {
         auto it = st.last.images.find("final.ldr");
         if (it != st.last.images.end()) im = &it->second;
     } else {
-        auto it = st.last.images.find(st.stage);
+        auto it = st.last.images.find(shown);
         if (it != st.last.images.end()) im = &it->second;
     }
     if (!im) {   // the stage was chosen after the frame: show the final image until the next one
@@ -129,12 +158,108 @@ void update_viewport_pixels(EditorState& st) {
             o[3] = 255;
         }
     }
+    if (is_overlay_stage(st.stage)) {
+        draw_stage_overlay(st);
+        st.shown_stage = st.stage + " over final";
+    }
+    if (st.show_error_map && st.error_map_valid) draw_error_map(st);
 }
+
+bool stage_available(const std::vector<std::string>& available, const std::string& stage) {
+    return std::find(available.begin(), available.end(), stage) != available.end();
+}
+
+ecs::Entity first_light(const rt::Scene& s) {
+    ecs::Entity found = ecs::null;
+    s.registry.each_entity([&](ecs::Entity e) {
+        if (found != ecs::null) return;
+        const auto& r = s.registry;
+        if (r.all_of<ecs::PointLight>(e) || r.all_of<ecs::SpotLight>(e) || r.all_of<ecs::AreaLight>(e) ||
+            r.all_of<ecs::DirectionalLight>(e))
+            found = e;
+    });
+    return found;
+}
+
+namespace {
+
+// The test hook of `save_hold` (EditorState::hold_next_save): the temporary file is complete, the rename has not
+// happened. Announces the state in "<path>.held" (written through its own temporary name, so a reader never
+// sees half of it) and waits for the test's SIGKILL; gives up after two minutes without completing the save.
+[[noreturn]] void hold_in_save(const std::string& path, const std::string& temp) {
+    const std::string marker = path + ".held", marker_temp = marker + ".tmp";
+    {
+        std::ofstream m(marker_temp);
+        m << getpid() << "\n" << temp << "\n";
+    }
+    std::error_code ec;
+    std::filesystem::rename(marker_temp, marker, ec);
+    rt::log_info("editor: save held after writing ", temp, " (pid ", getpid(), "), waiting to be killed");
+    for (int i = 0; i < 1200; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::fprintf(stderr, "gridlight-editor: save_hold: nobody killed the editor within 120 s\n");
+    std::_Exit(3);
+}
+
+}  // namespace
 
 rt::Status save_scene(EditorState& st, const std::string& path) {
     if (path.empty()) return rt::Error{"save: no file name given"};
-    GL_TRY(rt::save_scene_file(st.scene, path));
+    // Beside the target (same folder: the rename is atomic, and a referenced glTF's relative path stays right).
+    const std::string temp = path + ".saving.json";
+    GL_TRY(rt::save_scene_file(st.scene, temp));
+    if (st.hold_next_save) {
+        st.hold_next_save = false;
+        hold_in_save(path, temp);
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::filesystem::remove(temp, ec);
+        return rt::Error{rt::str("save: cannot rename the temporary file over ", path, ": ", ec.message())};
+    }
     return {};
+}
+
+rt::Status load_scene_into(EditorState& st, const std::string& path) {
+    if (path.empty()) return rt::Error{"load: no file name given"};
+    GL_TRY_ASSIGN(rt::Scene scene, rt::load_scene(path));
+    // A fresh renderer: its caches (geometry, BVH, VPLs, LGH, history) belong to the old scene.
+    GL_TRY_ASSIGN(std::unique_ptr<render::GpuRenderer> renderer, render::GpuRenderer::create(*st.ctx));
+    st.renderer = std::move(renderer);
+    st.scene = std::move(scene);
+    st.extractor = render::Extractor();
+    st.scene_arg = path;
+    st.selected = first_light(st.scene);
+    st.drag_entity = ecs::null;
+    st.looking = false;
+    st.history.reset(st.scene);
+    st.edit_pending = false;
+    st.have_frame = false;
+    st.last_snapshot.reset();
+    st.touch();
+    return {};
+}
+
+bool undo_edit(EditorState& st) {
+    std::string label;
+    if (!st.history.undo(st.scene, label)) {
+        st.set_status("nothing to undo");
+        return false;
+    }
+    st.touch();
+    st.set_status(rt::str("undid ", label));
+    return true;
+}
+
+bool redo_edit(EditorState& st) {
+    std::string label;
+    if (!st.history.redo(st.scene, label)) {
+        st.set_status("nothing to redo");
+        return false;
+    }
+    st.touch();
+    st.set_status(rt::str("redid ", label));
+    return true;
 }
 
 }  // namespace editor

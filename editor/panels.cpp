@@ -17,6 +17,8 @@
 #include "ecs/components/transform.h"
 #include "ecs/components/vpl_emitter.h"
 #include "editor/editor_state.h"
+#include "editor/viewer_overlay.h"
+#include "editor/viewport_input.h"
 #include "editor/widgets.h"
 #include "runtime/settings.h"
 
@@ -102,13 +104,13 @@ void inspector(EditorState& st) {
             if (ui::input_float(rt::str("transform.position.", axes[i]), rt::str("position ", axes[i]).c_str(), v) &&
                 std::isfinite(v)) {
                 r.patch<ecs::Transform>(e, [&](ecs::Transform& x) { x.position[i] = v; });
-                st.touch();
+                st.edit(rt::str(entity_label(st.scene, e), " position ", axes[i]));
             }
         }
         const glm::vec3 f = t->forward();
         ImGui::TextDisabled("forward %.3f %.3f %.3f", f.x, f.y, f.z);
     }
-    auto touch = [&] { st.touch(); };
+    auto touch = [&] { st.edit(rt::str("edit ", entity_label(st.scene, e))); };
     if (const auto* l = r.try_get<ecs::PointLight>(e)) {
         ImGui::Separator();
         ImGui::TextUnformatted("Point light");
@@ -229,7 +231,7 @@ void apply_setting(EditorState& st, const std::string& key, const std::string& v
         return;
     }
     st.set_status(rt::str(key, " = ", value));
-    st.touch();
+    st.edit(rt::str(key, " = ", value));
 }
 
 void settings_panel(EditorState& st) {
@@ -271,10 +273,6 @@ void settings_panel(EditorState& st) {
         }
         }
     }
-    ImGui::PopItemWidth();
-    int pf = st.progressive_frames;
-    ImGui::PushItemWidth(90.0f);
-    if (ui::input_int("editor.progressive", "refine frames", pf) && pf >= 0 && pf <= 1000) st.progressive_frames = pf;
     ImGui::PopItemWidth();
 }
 
@@ -334,7 +332,63 @@ void stage_panel(EditorState& st) {
     if (ui::input_float("stage.exposure", "exposure (stops)", st.stage_exposure) && std::isfinite(st.stage_exposure))
         update_viewport_pixels(st);
     ImGui::PopItemWidth();
+    ui::checkbox("stage.markers", "light markers", st.show_markers);
+    ImGui::SameLine();
+    if (ui::checkbox("stage.error_map", "error vs CPU mirror", st.show_error_map)) {
+        if (st.show_error_map) {
+            rt::Status s = compute_error_map(st);
+            if (s) st.set_status(rt::str("error vs CPU mirror: relMSE ", st.error_relmse));
+            else {
+                st.show_error_map = false;
+                st.set_status(s.error().message, true);
+            }
+        }
+        update_viewport_pixels(st);
+    }
+    if (st.show_error_map && !st.error_map_valid && st.idle()) {   // refreshed once the frame has converged
+        rt::Status s = compute_error_map(st);
+        if (s) st.set_status(rt::str("error vs CPU mirror: relMSE ", st.error_relmse));
+        update_viewport_pixels(st);
+    }
     ImGui::TextDisabled("showing %s", st.shown_stage.c_str());
+    if (st.stage == "lgh") {
+        int level = st.overlay_level;
+        ImGui::PushItemWidth(40.0f);
+        if (ui::input_int("stage.level", "level", level) && level >= 0 && level <= 16) {
+            st.overlay_level = level;
+            update_viewport_pixels(st);
+        }
+        ImGui::PopItemWidth();
+        ImGui::SameLine();
+        ImGui::TextDisabled("(0 = all) %zu lights, %zu drawn", st.overlay_points, st.overlay_drawn);
+    } else if (st.stage == "vpls") {
+        ImGui::TextDisabled("%zu VPLs, %zu on screen", st.overlay_points, st.overlay_drawn);
+    }
+}
+
+void help_panel(EditorState& st, float window_w, float window_h) {
+    const float w = 420.0f, h = 250.0f;
+    ImGui::SetNextWindowPos(ImVec2((window_w - w) * 0.5f, (window_h - h) * 0.5f), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+    bool open = true;
+    if (ImGui::Begin("Help: keyboard and mouse", &open, k_fixed)) {
+        if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
+            ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, 160.0f);
+            ImGui::TableSetupColumn("action");
+            for (const auto& [key, what] : shortcut_list()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(key.c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(what.c_str());
+            }
+            ImGui::EndTable();
+        }
+        widgets().record("help.shortcuts");
+        if (ui::button("help.close", "Close")) open = false;
+    }
+    ImGui::End();
+    if (!open) st.show_help = false;
 }
 
 void file_panel(EditorState& st) {
@@ -347,6 +401,24 @@ void file_panel(EditorState& st) {
         if (s) st.set_status(rt::str("saved ", st.save_path));
         else st.set_status(s.error().message, true);
     }
+    ImGui::SameLine();
+    if (ui::button("file.load", "Load")) {
+        const std::string path = st.save_path;
+        rt::Status s = load_scene_into(st, path);
+        if (s) st.set_status(rt::str("loaded ", path));
+        else st.set_status(s.error().message, true);
+    }
+    ImGui::SameLine();
+    if (ui::button("file.help", "Help (F1)")) st.show_help = !st.show_help;
+    ImGui::TextDisabled("undo %zu, redo %zu", st.history.undo_count(), st.history.redo_count());
+    // Editor options (not saved with the scene).
+    int pf = st.progressive_frames;
+    ImGui::PushItemWidth(70.0f);
+    if (ui::input_int("editor.progressive", "refine frames", pf) && pf >= 0 && pf <= 1000) st.progressive_frames = pf;
+    float speed = st.fly_speed;
+    if (ui::input_float("editor.fly_speed", "fly speed (m/s)", speed) && speed > 0.0f && std::isfinite(speed))
+        st.fly_speed = speed;
+    ImGui::PopItemWidth();
     if (!st.status.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, st.status_error ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.7f, 0.9f, 0.7f, 1.0f));
         ImGui::TextWrapped("%s", st.status.c_str());
@@ -357,7 +429,12 @@ void file_panel(EditorState& st) {
 }  // namespace
 
 void draw_panels(EditorState& st, float window_w, float window_h) {
-    const float vx = float(st.view_x), vw = float(st.view_w), vh = float(st.view_h);
+    handle_shortcuts(st);
+    viewport_input(st);
+    draw_light_markers(st);
+    // The panels are laid out around at least the default viewport (544x408); a smaller frame (--viewport) sits in
+    // its top-left corner.
+    const float vx = float(st.view_x), vw = float(std::max(st.view_w, 544)), vh = float(std::max(st.view_h, 408));
     const float right_x = vx + vw, right_w = window_w - right_x;
     const float bottom_y = vh, bottom_h = window_h - vh;
 
@@ -379,6 +456,12 @@ void draw_panels(EditorState& st, float window_w, float window_h) {
     place(vx + vw * 0.55f, bottom_y, vw * 0.45f, bottom_h);
     if (ImGui::Begin("File", nullptr, k_fixed)) file_panel(st);
     ImGui::End();
+    if (st.show_help) help_panel(st, window_w, window_h);
+    // An edit made this frame becomes one undo step once no widget is held (a colour drag, a light drag).
+    if (st.edit_pending && st.drag_entity == ecs::null && !ImGui::IsAnyItemActive()) {
+        st.history.commit(st.scene, st.edit_label);
+        st.edit_pending = false;
+    }
 }
 
 }  // namespace editor

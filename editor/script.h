@@ -13,7 +13,21 @@
 //   frames N                 render N more frames (even when the refinement is done) and wait for them
 //   screenshot PATH          write the window as a PNG
 //   expect_status TEXT       fail unless the status line contains TEXT (e.g. after save)
+//   key KEYS                 press and release a key chord: "ctrl+z", "ctrl+shift+z", "f1", "w"
+//   hold KEYS N              hold a key chord down for N UI frames (fly: "w", "shift+w"), then release it
+//   drag ID DX DY            left mouse: press on widget ID ("light:ceiling-light"), move by (DX, DY) px, release
+//   look DX DY               right mouse: press in the viewport's centre, move by (DX, DY) px, release
+//   load PATH                type PATH into the file field and click Load
+//   expect_widget ID         fail unless widget ID is on screen (e.g. help.shortcuts after F1)
+//   expect_no_widget ID      fail if widget ID is on screen
+//   dump_state PATH          write the ECS state (state_dump.h) and the editor's (selection, history, viewport,
+//                            camera) as JSON: what the tests compare
+//   dump_frame PREFIX        write the last frame: PREFIX.exr (linear) and PREFIX.png (the GPU's display image)
+//   save_hold PATH           test hook: like save, but the save stops after writing its temporary file, writes
+//                            "PATH.held" (pid, temporary file) and waits to be killed (kill-during-save test)
 //   quit                     end the editor (exit code 0 unless something failed)
+//
+// Script mode runs UI frames at a fixed 1/30 s (io.DeltaTime), so timed input (fly speed) is reproducible.
 #pragma once
 #include <deque>
 #include <string>
@@ -51,17 +65,23 @@ public:
     int current_line() const { return line_; }
 
 private:
-    enum class Kind { move, down, up, key_down, key_up, chars, wait_idle, wait_frames, screenshot, expect_status, quit };
+    enum class Kind {
+        move, move_by, down, up, right_down, right_up, key_down, key_up, chars, wait_idle, wait_frames, wait_ui,
+        screenshot, expect_status, expect_widget, expect_no_widget, dump_state, dump_frame, arm_save_hold, quit
+    };
     struct Event {
         Kind kind;
         std::string text;     // widget id, characters, path
         int key = 0;          // GLFW key code
         bool ctrl = false;
         long long count = 0;  // frames to wait
+        bool shift = false, alt = false;
+        float dx = 0.0f, dy = 0.0f;
     };
     rt::Status expand(const ScriptCommand& c);
     void click(const std::string& id);
     void type_into(const std::string& id, const std::string& text);
+    void drag(const std::string& id, float dx, float dy, bool right);
     void apply(ImGuiIO& io) const;
 
     std::vector<ScriptCommand> commands_;
@@ -70,9 +90,9 @@ private:
     int line_ = 0;
     // Virtual device state.
     float mouse_x = -1.0f, mouse_y = -1.0f;
-    bool mouse_down_ = false;
+    bool mouse_down_ = false, mouse_right_ = false;
     std::vector<int> keys_down_;
-    bool ctrl_ = false;
+    bool ctrl_ = false, shift_ = false, alt_ = false;
     std::string pending_chars_;
     std::string screenshot_;
     bool quit_ = false;

@@ -21,6 +21,8 @@ public:
     void end_frame() { last_ = current_; }
     // Records the rectangle of the item ImGui drew last.
     void record(const std::string& id);
+    // Records an explicit rectangle (things that are not ImGui items: light markers, the viewport).
+    void record_rect(const std::string& id, ImVec2 min, ImVec2 max) { current_[id] = WidgetRect{min, max}; }
     const WidgetRect* find(const std::string& id) const;
     const std::map<std::string, WidgetRect>& last() const { return last_; }
 
