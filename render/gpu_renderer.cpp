@@ -18,6 +18,8 @@
 #include "render/passes/ir.h"
 #include "render/passes/lgh_shadow.h"
 #include "render/passes/lgh_splat.h"
+#include "render/passes/many_lights.h"
+#include "render/lgh/many_lights.h"
 #include "render/lgh/stats.h"
 #include "render/passes/vpl.h"
 #include "render/passes/pass_env.h"
@@ -93,6 +95,7 @@ struct GpuRenderer::Impl {
     lgh::LghParams lgh_params;          // of the hierarchy in lgh_storage
     passes::HeightfieldCache terrain;   // height-field GI state across frames (issue H1)
     passes::TemporalHistory temporal;   // the temporal filter's history (issue L6)
+    passes::ManyLightStorage many_lights;   // many direct lights through their own LGH (issue 18)
 
     explicit Impl(vk::Context& c) : ctx(c), pipelines(c), backend(c), scene(c) {}
 
@@ -142,6 +145,7 @@ struct GpuRenderer::Impl {
         lgh::LghParams lgh_params;
         std::optional<graph::BufferHandle> shadow_slots;   // "shadow.slots": uint64 per pixel and sub-sample
         uint32_t shadow_samples = 0;
+        std::optional<passes::ManyLightFrame> many;   // the many-light members' passes, when there are members
         bool temporal = false;            // the temporal pass runs (its history is written)
         bool temporal_indirect = false;   // and the temporal-indirect pass (temporal.indirect)
         // Whether `h` is one of the imported history images (read from its owner after the frame, never exported).
@@ -177,6 +181,20 @@ struct GpuRenderer::Impl {
             GL_TRY_ASSIGN(graph::ImageHandle direct, passes::add_direct(g, env, gb, f.counters));
             f.images["direct"] = direct;
             terms.push_back(direct);
+        }
+        // Many point lights through their own isotropic hierarchy (render/passes/many_lights.h): only when the
+        // frame has many-light members; the direct pass leaves them out.
+        const lgh::ManyLights many = lgh::many_light_members(snap);
+        if (!many.empty()) {
+            GL_TRY_ASSIGN(passes::ManyLightFrame mf, passes::add_many_lights(g, env, gb, many_lights, many, f.counters));
+            f.images["many.unshadowed"] = mf.splat.indirect;
+            if (mf.shadow) {
+                f.images["many.shadow.s"] = mf.shadow->s;
+                f.images["many.shadow.u"] = mf.shadow->u;
+            }
+            f.images["many.direct"] = mf.direct;
+            terms.push_back(mf.direct);
+            f.many = std::move(mf);
         }
 
         // Indirect light from VPLs: only for a GI mode that uses them and a scene with emitters.
@@ -359,6 +377,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             continue;
         }
         if (name == "lgh" && f.lgh) continue;   // read from the persistent storage after the frame
+        if (name == "many.lgh" && f.many) continue;
         if (name == "shadow.slots" && f.shadow_slots) {
             g.export_resource(*f.shadow_slots);
             continue;
@@ -390,7 +409,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     if (scan) GL_TRY(scan_non_finite(g, f.images, fetch));
     GL_TRY_ASSIGN(out.final, fetch(f.images.at("final")));
     for (const std::string& name : request.exports) {
-        if (name == "vpls" || name == "lgh") continue;
+        if (name == "vpls" || name == "lgh" || name == "many.lgh") continue;
         if (name == "shadow.slots") {
             StageBuffer sb;
             GL_TRY_ASSIGN(sb.bytes, m.backend.download(g, *f.shadow_slots));
@@ -457,6 +476,14 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         for (const graph::PassTiming& t : ex.timings)
             if (std::find(names.begin(), names.end(), t.name) != names.end()) build_timings.push_back(t);
         lgh::lgh_stats(hdr, build_timings, f.lgh->rebuilt, bytes).add_counters(out.counters);
+    }
+    if (f.many) {
+        GL_TRY_ASSIGN(const bool many_overflowed,
+                      passes::end_many_lights(m.ctx, g, m.many_lights, *f.many, request.want("many.lgh"), out));
+        if (many_overflowed) {   // refitted: the frame is rendered again
+            lgh_overflowed = true;
+            m.temporal.invalidate();
+        }
     }
     if (overdraw) {
         GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at("lgh.overdraw")));

@@ -31,6 +31,18 @@ const SettingSpec k_table[] = {
      "int64 fixed-point raw sums: bit-identical hierarchies across builds, devices, VPL orders and the CPU mirror"},
     {"direct.shadows", T::boolean, "on", 0, 0, "", "shadow rays for the direct lights"},
     {"direct.area_samples", T::integer, "16", 1, 256, "", "shadow-ray samples per area light per pixel"},
+    {"direct.many_lights", T::choice, "auto", 0, 0, "auto|on|off",
+     "point lights of unbounded range (range 0) as many-light members: an isotropic LGH with k-sample shadows "
+     "instead of one shadow ray per light per pixel; auto = on when there are more than direct.many_lights.threshold "
+     "of them. Directional, spot, area and range-limited point lights keep exact shadows in the direct pass"},
+    {"direct.many_lights.threshold", T::integer, "64", 0, 16000000, "",
+     "direct.many_lights=auto turns on above this many eligible point lights"},
+    {"arena.lights", T::integer, "300", 0, 100000, "",
+     "arena scene: small coloured point lights (their total power stays that of 300 lights)"},
+    {"arena.light_range", T::real, "3", 0, 1000, "",
+     "arena scene: range of its small point lights in metres (0 = unbounded, which makes them many-light members)"},
+    {"arena.sun_vpls", T::integer, "0", 0, 16000000, "",
+     "arena scene: light paths per VPL generation from the sun (0 = the sun emits no VPLs)"},
     {"terrain.gi", T::boolean, "on", 0, 0, "", "height-field GI on terrain entities (sky light and bounces)"},
     {"terrain.azimuths", T::integer, "32", 1, 64, "", "m, azimuth directions per receiver for sky light and bounces"},
     {"terrain.samples_per_level", T::integer, "2", 1, 4, "", "height samples per pyramid level along an azimuth"},

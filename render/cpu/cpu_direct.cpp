@@ -1,9 +1,10 @@
 // CPU mirror of the direct-light pass: the same light samples (shared/lights.h, counter-based random numbers)
-// and the same shadow rays, traced by Embree.
+// and the same shadow rays, traced by Embree; many-light members are left out, as on the GPU.
 #include <tbb/parallel_for.h>
 
 #include "render/cpu/cpu_renderer.h"
 #include "render/cpu/ray_scene.h"
+#include "render/lgh/many_lights.h"
 #include "runtime/process.h"
 #include "shared/color.h"
 #include "shared/lights.h"
@@ -16,6 +17,7 @@ rt::Image cpu_direct(const FrameSnapshot& snap, const GBufferImages& g, const Ra
     rt::Image out(w, h);
     const bool shadows = snap.settings.boolean("direct.shadows") && rays;
     const uint32_t area_samples = static_cast<uint32_t>(snap.settings.integer("direct.area_samples"));
+    const lgh::ManyLights many = lgh::many_light_members(snap);   // lit through their own hierarchy
     tbb::parallel_for(0, h, [&](int y) {
         rt::set_flush_denormals_on_this_thread();
         for (int x = 0; x < w; ++x) {
@@ -31,6 +33,7 @@ rt::Image cpu_direct(const FrameSnapshot& snap, const GBufferImages& g, const Ra
             const uint32_t pixel = uint32_t(y) * uint32_t(w) + uint32_t(x);
             glm::vec3 sum(0.0f);
             for (uint32_t li = 0; li < snap.lights.size(); ++li) {
+                if (many.is_member(li)) continue;
                 const shared::GpuLight& l = snap.lights[li];
                 const uint32_t count = shared::light_sample_count(l, area_samples);
                 const uint32_t key = shared::hash3(pixel, li, snap.seed);

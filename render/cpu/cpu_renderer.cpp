@@ -8,6 +8,8 @@
 #include "render/cpu/cpu_interleave.h"
 #include "render/cpu/cpu_lgh_shadow.h"
 #include "render/cpu/cpu_lgh_splat.h"
+#include "render/cpu/cpu_many_lights.h"
+#include "render/lgh/many_lights.h"
 #include "render/cpu/cpu_temporal.h"
 #include "render/passes/interleave.h"
 #include "render/passes/lgh_shadow.h"
@@ -83,6 +85,22 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
         direct = cpu_direct(snap, *g, rays_.get());
     }
     std::vector<const rt::Image*> terms{&direct};
+    // Many point lights through their own isotropic hierarchy, as on the GPU path (render/cpu/cpu_many_lights.h).
+    ManyLightsCpu many;
+    if (!lgh::many_light_members(snap).empty()) {
+        StageClock c(out, "many-lights");
+        GL_TRY_ASSIGN(many, cpu_many_lights(snap, *g, *rays_, inputs.many_lgh_header, inputs.many_lgh_lights));
+    }
+    if (many.members > 0) {
+        terms.push_back(&many.direct);
+        out.counters["many.members"] = many.members;
+        out.counters["many.levels"] = many.header.levels;
+        out.counters["many.grid_lights"] = double(many.lights.size());
+        if (request.want("many.unshadowed")) out.images["many.unshadowed"] = many.unshadowed;
+        if (request.want("many.direct")) out.images["many.direct"] = many.direct;
+        if (!many.s.rgba.empty() && request.want("many.shadow.s")) out.images["many.shadow.s"] = many.s;
+        if (!many.u.rgba.empty() && request.want("many.shadow.u")) out.images["many.shadow.u"] = many.u;
+    }
 
     // VPLs and the indirect light, as on the GPU path.
     const std::string gi = snap.gi();

@@ -29,6 +29,9 @@ struct StageInputs {
     // The GPU's hierarchy ("lgh.header", "lgh.lights"): the splat mirror then sums the very same grid lights.
     const shared::LghHeader* lgh_header = nullptr;
     const std::vector<shared::GridLight>* lgh_lights = nullptr;
+    // The GPU's many-light hierarchy ("many.lgh.header", "many.lgh.lights"), likewise.
+    const shared::LghHeader* many_lgh_header = nullptr;
+    const std::vector<shared::GridLight>* many_lgh_lights = nullptr;
 };
 
 struct TemporalHistoryCpu;

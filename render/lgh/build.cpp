@@ -24,18 +24,18 @@ Addresses storage_addresses(const LghStorage& s) {
 
 }  // namespace
 
-std::vector<std::string> lgh_pass_names(BuildMode mode, uint32_t max_levels) {
-    std::vector<std::string> n{"lgh-bounds"};
+std::vector<std::string> lgh_pass_names(BuildMode mode, uint32_t max_levels, const std::string& prefix) {
+    std::vector<std::string> n{prefix + "lgh-bounds"};
     if (mode == BuildMode::gather) {
-        n.push_back("lgh-sort");
-        n.push_back("lgh-cells");
-        n.push_back("lgh-level1");
-        for (uint32_t l = 2; l <= max_levels; ++l) n.push_back("lgh-gather-" + std::to_string(l));
+        n.push_back(prefix + "lgh-sort");
+        n.push_back(prefix + "lgh-cells");
+        n.push_back(prefix + "lgh-level1");
+        for (uint32_t l = 2; l <= max_levels; ++l) n.push_back(prefix + "lgh-gather-" + std::to_string(l));
     } else {
-        n.push_back("lgh-cells");
-        for (uint32_t l = 1; l <= max_levels; ++l) n.push_back("lgh-scatter-all-" + std::to_string(l));
+        n.push_back(prefix + "lgh-cells");
+        for (uint32_t l = 1; l <= max_levels; ++l) n.push_back(prefix + "lgh-scatter-all-" + std::to_string(l));
     }
-    n.push_back("lgh-compact");
+    n.push_back(prefix + "lgh-compact");
     return n;
 }
 
@@ -81,6 +81,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
     const VkBuffer sums_buf = storage.sums().handle();
     LghHandles h = storage.import_into(g);
     h.rebuilt = true;
+    const std::string pp = input.pass_prefix, rp = storage.name_prefix();
     const bool same_count = input.count.index == input.vpls.index;
     vk::Context* ctx = &env.ctx;
 
@@ -89,13 +90,13 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
         BufferHandle vpls, count, header, scratch, args;
     };
     const BoundsData& bd = g.add_pass<BoundsData>(
-        "lgh-bounds",
+        pp + "lgh-bounds",
         [&](graph::Builder& b, BoundsData& d) {
             d.vpls = b.read(input.vpls, Access::storage_read_compute);
             if (!same_count) d.count = b.read(input.count, Access::storage_read_compute);
             d.header = b.write(h.header, Access::storage_read_write_compute);
-            d.scratch = b.write(b.create_buffer("lgh.scratch", {plan.scratch.total}), Access::storage_read_write_compute);
-            d.args = b.write(b.create_buffer("lgh.args", {k_args_bytes}), Access::transfer_dst);
+            d.scratch = b.write(b.create_buffer(rp + "lgh.scratch", {plan.scratch.total}), Access::storage_read_write_compute);
+            d.args = b.write(b.create_buffer(rp + "lgh.args", {k_args_bytes}), Access::transfer_dst);
         },
         [=](graph::PassContext& pc, const BoundsData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
@@ -114,7 +115,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
             BufferHandle vpls, header, scratch;
         };
         const SortData& sd = g.add_pass<SortData>(
-            "lgh-sort",
+            pp + "lgh-sort",
             [&](graph::Builder& b, SortData& d) {
                 d.vpls = b.read(input.vpls, Access::storage_read_compute);
                 d.header = b.read(h.header, Access::storage_read_compute);
@@ -134,7 +135,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
     };
     const bool gather = params.mode == BuildMode::gather;
     const CellsData& cd = g.add_pass<CellsData>(
-        "lgh-cells",
+        pp + "lgh-cells",
         [&](graph::Builder& b, CellsData& d) {
             if (!gather) d.vpls = b.read(input.vpls, Access::storage_read_compute);
             d.header = b.write(h.header, Access::storage_read_write_compute);
@@ -166,7 +167,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
             BufferHandle header, scratch, args, bits, ranks, keys, sums;
         };
         const L1Data& ld = g.add_pass<L1Data>(
-            "lgh-level1",
+            pp + "lgh-level1",
             [&](graph::Builder& b, L1Data& d) {
                 d.header = b.write(h.header, Access::storage_read_write_compute);
                 d.scratch = b.write(scratch, Access::storage_read_write_compute);
@@ -192,7 +193,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
                 BufferHandle header, args, bits, ranks, keys, sums;
             };
             const GData& gd = g.add_pass<GData>(
-                "lgh-gather-" + std::to_string(l),
+                pp + "lgh-gather-" + std::to_string(l),
                 [&](graph::Builder& b, GData& d) {
                     d.header = b.read(h.header, Access::storage_read_compute);
                     d.args = b.read(args, Access::indirect);
@@ -213,7 +214,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
                 BufferHandle vpls, header, bits, ranks, sums;
             };
             const SData& sd = g.add_pass<SData>(
-                "lgh-scatter-all-" + std::to_string(l),
+                pp + "lgh-scatter-all-" + std::to_string(l),
                 [&](graph::Builder& b, SData& d) {
                     d.vpls = b.read(input.vpls, Access::storage_read_compute);
                     d.header = b.read(h.header, Access::storage_read_compute);
@@ -240,7 +241,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
         BufferHandle header, scratch, args, keys, sums, lights;
     };
     const CData& xd = g.add_pass<CData>(
-        "lgh-compact",
+        pp + "lgh-compact",
         [&](graph::Builder& b, CData& d) {
             d.header = b.write(h.header, Access::storage_read_write_compute);
             d.scratch = b.write(scratch, Access::storage_read_write_compute);

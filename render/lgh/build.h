@@ -41,6 +41,10 @@ struct LghInput {
     graph::BufferHandle count;
     VkDeviceSize count_offset = 0;
     uint32_t capacity = 0;
+    // Prefix of the build's pass names ("lgh-bounds" -> "<prefix>lgh-bounds"): a second hierarchy in the same
+    // frame (the many-light one, render/passes/many_lights.h) uses "many-". Its resources take the storage's
+    // name prefix (LghStorage::set_name_prefix).
+    std::string pass_prefix;
 };
 
 // Adds the build passes; they write the persistent storage (imported). The header is exported so the host
@@ -61,6 +65,6 @@ uint64_t lgh_scratch_bytes(const LghCapacity& capacity, const LghParams& params,
                            uint32_t max_compute_shared_bytes = 32768);
 
 // The names of the passes a build adds for a storage of `max_levels` levels (for the stats).
-std::vector<std::string> lgh_pass_names(BuildMode mode, uint32_t max_levels);
+std::vector<std::string> lgh_pass_names(BuildMode mode, uint32_t max_levels, const std::string& prefix = "");
 
 }  // namespace render::lgh

@@ -36,13 +36,13 @@ rt::Status LghStorage::reserve(vk::Context& ctx, const LghCapacity& capacity) {
     if (sums_bytes > (uint64_t(1) << 31))
         return rt::Error{rt::str("LGH storage: ", v, " vertices need ", sums_bytes, " bytes of raw sums (over 2 GiB)")};
     // The build's read-only shaders read the header as a uniform buffer (shaders/lgh/common.glsl).
-    GL_TRY_ASSIGN(header_, make(ctx, sizeof(shared::LghHeader), k_names[0],
+    GL_TRY_ASSIGN(header_, make(ctx, sizeof(shared::LghHeader), (prefix_ + k_names[0]).c_str(),
                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
-    GL_TRY_ASSIGN(bits_, make(ctx, (uint64_t(b.total_words) + 1) * 4, k_names[1]));
-    GL_TRY_ASSIGN(ranks_, make(ctx, (uint64_t(b.total_words) + 1) * 4, k_names[2]));
-    GL_TRY_ASSIGN(keys_, make(ctx, v * 4, k_names[3]));
-    GL_TRY_ASSIGN(sums_, make(ctx, sums_bytes, k_names[4]));
-    GL_TRY_ASSIGN(lights_, make(ctx, v * sizeof(shared::GridLight), k_names[5]));
+    GL_TRY_ASSIGN(bits_, make(ctx, (uint64_t(b.total_words) + 1) * 4, (prefix_ + k_names[1]).c_str()));
+    GL_TRY_ASSIGN(ranks_, make(ctx, (uint64_t(b.total_words) + 1) * 4, (prefix_ + k_names[2]).c_str()));
+    GL_TRY_ASSIGN(keys_, make(ctx, v * 4, (prefix_ + k_names[3]).c_str()));
+    GL_TRY_ASSIGN(sums_, make(ctx, sums_bytes, (prefix_ + k_names[4]).c_str()));
+    GL_TRY_ASSIGN(lights_, make(ctx, v * sizeof(shared::GridLight), (prefix_ + k_names[5]).c_str()));
     // A header with no levels until the first build, so an import before it reads as empty.
     shared::LghHeader h{};
     GL_TRY(vk::upload(ctx, header_, &h, sizeof(h)));
@@ -70,7 +70,7 @@ LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
         ib.buffer = bufs[i]->handle();
         ib.size = bufs[i]->size();
         ib.state = states_[i];
-        handles_[i] = graph.import_buffer(k_names[i], ib);
+        handles_[i] = graph.import_buffer(prefix_ + k_names[i], ib);
     }
     LghHandles h;
     h.header = handles_[0];

@@ -12,6 +12,7 @@
 //   sums    shared::LghSums[vertices] (LghFixed in fixed point), s0..s4 per vertex (.w of s2..s4 unused)
 //   lights  shared::GridLight[vertices], header.lights of them valid, level by level
 #pragma once
+#include <string>
 #include <vector>
 
 #include "render/graph/graph.h"
@@ -44,6 +45,10 @@ public:
     rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
 
     const LghCapacity& capacity() const { return capacity_; }
+    // Prefix of the graph names of its buffers ("lgh.header" -> "<prefix>lgh.header") and of the build's
+    // transient buffers: "" for the VPLs' hierarchy, "many." for the many-light one. Set before reserve().
+    void set_name_prefix(std::string prefix) { prefix_ = std::move(prefix); }
+    const std::string& name_prefix() const { return prefix_; }
     BitmapLayout layout() const { return bitmap_layout(capacity_.max_levels); }
     // A build has been executed into these buffers (set by end_frame() after a build, cleared by reserve()).
     bool built() const { return built_; }
@@ -75,6 +80,7 @@ public:
 
 private:
     LghCapacity capacity_;
+    std::string prefix_;
     vk::Buffer header_, bits_, ranks_, keys_, sums_, lights_;
     graph::ResourceState states_[6];
     graph::BufferHandle handles_[6];

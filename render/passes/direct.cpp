@@ -1,5 +1,6 @@
 #include "render/passes/direct.h"
 
+#include "render/lgh/many_lights.h"
 #include "render/vk/cmd.h"
 #include "shared/lights.h"
 
@@ -16,7 +17,15 @@ rt::Result<ImageHandle> add_direct(graph::FrameGraph& g, PassEnv& env, const GBu
     struct Chunk { uint32_t first_light, first_sample, rays; };
     std::vector<Chunk> chunks;
     Chunk cur{0, 0, 0};
+    // Many-light members are lit through their own hierarchy (render/passes/many_lights.h): a chunk never spans
+    // one, so the shader's consecutive walk over lights skips them.
+    const lgh::ManyLights many = lgh::many_light_members(env.snap);
     for (uint32_t li = 0; li < env.snap.lights.size(); ++li) {
+        if (many.is_member(li)) {
+            if (cur.rays) chunks.push_back(cur);
+            cur.rays = 0;
+            continue;
+        }
         const uint32_t count = shared::light_sample_count(env.snap.lights[li], area_samples);
         for (uint32_t s = 0; s < count; ++s) {
             if (cur.rays == 0) cur = {li, s, 0};

@@ -8,7 +8,12 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
                                           const lgh::LghHandles& lgh, const SplatOutputs& splat,
                                           const SplatOptions& options, BufferHandle& counters) {
     if (splat.sums.empty()) return rt::Error{"shadow-trace: the splat chose no shadow samples (shadow.samples = 0)"};
-    GL_TRY_ASSIGN(const vk::Pipeline* p, env.pipelines.compute("shadow/trace.comp"));
+    vk::ComputePipelineDesc desc{"shadow/trace.comp"};
+    desc.spec.set(0, options.profile);
+    GL_TRY_ASSIGN(const vk::Pipeline* p,
+                  env.pipelines.compute(options.profile == shared::k_lgh_profile_isotropic ? "shadow/trace.comp:isotropic"
+                                                                                          : "shadow/trace.comp",
+                                        desc));
     struct Data {
         ImageHandle position, normal, albedo, s, u;
         ImageHandle sums[4];
@@ -23,15 +28,15 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
     const graph::ImageSize fb_size = tiled ? graph::ImageSize::absolute(fb_w, fb_h) : graph::ImageSize::rel(1.0f);
     const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
     const Data& d = g.add_pass<Data>(
-        "shadow-trace",
+        prefixed_pass(options, "shadow-trace"),
         [&](graph::Builder& b, Data& d) {
             d.position = b.read(gb.position, Access::storage_read_compute);
             d.normal = b.read(gb.normal, Access::storage_read_compute);
             d.albedo = b.read(gb.albedo, Access::storage_read_compute);
             for (size_t t = 0; t < n; ++t) d.sums[t] = b.read(splat.sums[t], Access::storage_read_compute);
-            d.s = b.write(b.create_image(tiled ? "interleave.tiles.s" : "shadow.s", {f32x4, fb_size}),
+            d.s = b.write(b.create_image(prefixed_resource(options, tiled ? "interleave.tiles.s" : "shadow.s"), {f32x4, fb_size}),
                           Access::storage_write_compute);
-            d.u = b.write(b.create_image(tiled ? "interleave.tiles.u" : "shadow.u", {f32x4, fb_size}),
+            d.u = b.write(b.create_image(prefixed_resource(options, tiled ? "interleave.tiles.u" : "shadow.u"), {f32x4, fb_size}),
                           Access::storage_write_compute);
             d.frame = b.read(sh.frame, Access::storage_read_compute);
             d.header = b.read(lgh.header, Access::storage_read_compute);
@@ -69,7 +74,9 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
 }
 
 rt::Result<ImageHandle> add_shadow_denoise(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb, ImageHandle splat,
-                                           const ShadowImages& su, uint32_t steps) {
+                                           const ShadowImages& su, uint32_t steps, const std::string& prefix) {
+    SplatOptions names;
+    names.prefix = prefix;
     GL_TRY_ASSIGN(const vk::Pipeline* p, env.pipelines.compute("shadow/denoise.comp"));
     struct Data {
         ImageHandle s, u, normal, motion, splat, out;
@@ -77,18 +84,18 @@ rt::Result<ImageHandle> add_shadow_denoise(graph::FrameGraph& g, PassEnv& env, c
     };
     const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
     const Data& d = g.add_pass<Data>(
-        "shadow-denoise",
+        prefixed_pass(names, "shadow-denoise"),
         [&](graph::Builder& b, Data& d) {
             d.s = b.read(su.s, Access::storage_read_compute);
             d.u = b.read(su.u, Access::storage_read_compute);
             d.normal = b.read(gb.normal, Access::storage_read_compute);
             d.motion = b.read(gb.motion, Access::storage_read_compute);
             d.splat = b.read(splat, Access::storage_read_compute);
-            d.out = b.write(b.create_image("indirect", {f32x4}), Access::storage_write_compute);
-            d.ping_s = b.write(b.create_image("shadow.denoise.s0", {f32x4}), Access::storage_read_write_compute);
-            d.ping_u = b.write(b.create_image("shadow.denoise.u0", {f32x4}), Access::storage_read_write_compute);
-            d.pong_s = b.write(b.create_image("shadow.denoise.s1", {f32x4}), Access::storage_read_write_compute);
-            d.pong_u = b.write(b.create_image("shadow.denoise.u1", {f32x4}), Access::storage_read_write_compute);
+            d.out = b.write(b.create_image(prefixed_resource(names, "indirect"), {f32x4}), Access::storage_write_compute);
+            d.ping_s = b.write(b.create_image(prefixed_resource(names, "shadow.denoise.s0"), {f32x4}), Access::storage_read_write_compute);
+            d.ping_u = b.write(b.create_image(prefixed_resource(names, "shadow.denoise.u0"), {f32x4}), Access::storage_read_write_compute);
+            d.pong_s = b.write(b.create_image(prefixed_resource(names, "shadow.denoise.s1"), {f32x4}), Access::storage_read_write_compute);
+            d.pong_u = b.write(b.create_image(prefixed_resource(names, "shadow.denoise.u1"), {f32x4}), Access::storage_read_write_compute);
         },
         [p, steps](graph::PassContext& pc, const Data& d) {
             vk::Cmd& cmd = pc.cmd();

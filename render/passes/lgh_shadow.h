@@ -25,7 +25,9 @@ rt::Result<ShadowImages> add_shadow_trace(graph::FrameGraph& g, PassEnv& env, co
                                           const SplatOptions& options, BufferHandle& counters);
 
 // The shadowed indirect light; `steps` à-trous steps (0: the ratio of the raw S and U).
+// `prefix` names a second denoise in the frame (SplatOptions::prefix: "many" -> "many-shadow-denoise").
 rt::Result<ImageHandle> add_shadow_denoise(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb, ImageHandle splat,
-                                           const ShadowImages& su, uint32_t steps = k_shadow_denoise_steps);
+                                           const ShadowImages& su, uint32_t steps = k_shadow_denoise_steps,
+                                           const std::string& prefix = "");
 
 }  // namespace render::passes

@@ -42,7 +42,9 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     const uint32_t samples = options.shadow_samples;
     const uint32_t sum_targets = (samples + 3) / 4;
     const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-    auto graphics = [&](bool raw_vpls) -> rt::Result<const vk::Pipeline*> {
+    const bool far_cull = options.far_cull && !options.count;
+    // far_pass: 0 one draw of every light, 1 / 2 the near and far draws of far culling (splat.vert).
+    auto graphics = [&](bool raw_vpls, uint32_t far_pass = 0) -> rt::Result<const vk::Pipeline*> {
         vk::GraphicsPipelineDesc d;
         d.vertex = "splat/splat.vert";
         d.fragment = options.count ? "splat/splat_count.frag" : "splat/splat.frag";
@@ -50,6 +52,8 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.fragment = rt::str("splat/splat_select", sum_targets, options.count ? "_count" : "", ".frag");
         d.spec.set(0, raw_vpls ? 1u : 0u);
         d.spec.set(1, options.reverse_order ? 1u : 0u);
+        d.spec.set(2, options.profile);
+        d.spec.set(3, far_pass);
         d.color_targets = {{f32x4, vk::BlendMode::additive}};
         if (options.count) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
         for (uint32_t t = 0; t < sum_targets; ++t) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
@@ -58,13 +62,20 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         d.depth_format = VK_FORMAT_D32_SFLOAT;
         d.depth_test = true;
         d.depth_write = false;
-        d.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+        d.depth_compare = far_pass == 2 ? VK_COMPARE_OP_GREATER_OR_EQUAL : VK_COMPARE_OP_LESS_OR_EQUAL;
         d.depth_clamp = true;
         d.name = raw_vpls ? "lgh-splat:vpls" : "lgh-splat";
         return env.pipelines.graphics(rt::str(d.name, options.count ? ":count" : "", ":select", sum_targets,
-                                              options.reverse_order ? ":reverse" : ""), d);
+                                              options.reverse_order ? ":reverse" : "",
+                                              options.profile == shared::k_lgh_profile_isotropic ? ":isotropic" : "",
+                                              far_pass ? rt::str(":far", far_pass) : std::string()),
+                                      d);
     };
-    GL_TRY_ASSIGN(const vk::Pipeline* light_pipe, graphics(false));
+    GL_TRY_ASSIGN(const vk::Pipeline* light_pipe, graphics(false, far_cull ? 1u : 0u));
+    const vk::Pipeline* far_pipe = nullptr;
+    if (far_cull) {
+        GL_TRY_ASSIGN(far_pipe, graphics(false, 2u));
+    }
     const vk::Pipeline* vpl_pipe = nullptr;
     if (options.min_level == 0) {
         GL_TRY_ASSIGN(vpl_pipe, graphics(true));
@@ -81,11 +92,11 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     const uint32_t fb_w = shared::interleave_image_width(il), fb_h = shared::interleave_image_height(il);
     const graph::ImageSize fb_size = tiled ? graph::ImageSize::absolute(fb_w, fb_h) : graph::ImageSize::rel(1.0f);
     const ArgsData& a = g.add_pass<ArgsData>(
-        "lgh-splat-args",
+        prefixed_pass(options, "lgh-splat-args"),
         [&](graph::Builder& b, ArgsData& d) {
             d.header = b.read(lgh.header, Access::storage_read_compute);
             d.count = b.read(vpls.count, Access::storage_read_compute);
-            d.args = b.write(b.create_buffer("lgh.splat.args", {32}), Access::storage_write_compute);
+            d.args = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.args"), {32}), Access::storage_write_compute);
         },
         [args_pipe, min_level = options.min_level, vpl_capacity](graph::PassContext& pc, const ArgsData& d) {
             vk::Cmd& cmd = pc.cmd();
@@ -107,9 +118,9 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     if (samples > 0) {
         const VkDeviceSize bytes = VkDeviceSize(fb_w) * fb_h * samples * 8;
         const ClearData& c = g.add_pass<ClearData>(
-            "shadow-clear",
+            prefixed_pass(options, "shadow-clear"),
             [&](graph::Builder& b, ClearData& d) {
-                d.slots = b.write(b.create_buffer("shadow.slots", {bytes}), Access::transfer_dst);
+                d.slots = b.write(b.create_buffer(prefixed_resource(options, "shadow.slots"), {bytes}), Access::transfer_dst);
             },
             [](graph::PassContext& pc, const ClearData& d) { pc.cmd().fill_buffer(pc.buffer(d.slots), 0xffffffffu); });
         slots = c.slots;
@@ -123,17 +134,18 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     const SceneHandles sh = env.h;
     const bool count = options.count;
     const SplatData& s = g.add_pass<SplatData>(
-        "lgh-splat",
+        prefixed_pass(options, "lgh-splat"),
         [&](graph::Builder& b, SplatData& d) {
             d.position = b.read(gb.position, Access::storage_read_fragment);
             d.normal = b.read(gb.normal, Access::storage_read_fragment);
             d.albedo = b.read(gb.albedo, Access::storage_read_fragment);
             d.depth = b.read(gb.depth, Access::depth_read);
-            d.out = b.write(b.create_image(tiled ? "interleave.tiles.splat" : "indirect.unshadowed", {f32x4, fb_size}),
+            d.out = b.write(b.create_image(prefixed_resource(options, tiled ? "interleave.tiles.splat" : "indirect.unshadowed"),
+                                          {f32x4, fb_size}),
                             Access::color_blend);
-            if (count) d.overdraw = b.write(b.create_image("lgh.overdraw", {f32x4, fb_size}), Access::color_blend);
+            if (count) d.overdraw = b.write(b.create_image(prefixed_resource(options, "lgh.overdraw"), {f32x4, fb_size}), Access::color_blend);
             for (uint32_t t = 0; t < sum_targets; ++t)
-                d.sums[t] = b.write(b.create_image(rt::str("shadow.sums.", t), {f32x4, fb_size}), Access::color_blend);
+                d.sums[t] = b.write(b.create_image(prefixed_resource(options, rt::str("shadow.sums.", t)), {f32x4, fb_size}), Access::color_blend);
             if (samples > 0) d.slots = b.write(slots, Access::storage_read_write_fragment);
             d.frame = b.read(sh.frame, Access::storage_read_vertex);
             d.header = b.read(lgh.header, Access::storage_read_vertex);
@@ -143,7 +155,8 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.vpls = b.read(d.vpls, Access::storage_read_fragment);
             d.args = b.read(a.args, Access::indirect);
         },
-        [light_pipe, vpl_pipe, count, options, sum_targets, fb_w, fb_h](graph::PassContext& pc, const SplatData& d) {
+        [light_pipe, far_pipe, vpl_pipe, count, options, sum_targets, fb_w, fb_h](graph::PassContext& pc,
+                                                                                 const SplatData& d) {
             vk::Cmd& cmd = pc.cmd();
             const VkExtent2D screen = pc.output_size();
             const VkExtent2D ext{fb_w, fb_h};
@@ -179,6 +192,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
                 cmd.draw_indirect(pc.buffer(d.args), offset);
             };
             draw(*light_pipe, 0);
+            if (far_pipe) draw(*far_pipe, 0);
             if (vpl_pipe) draw(*vpl_pipe, 16);
             cmd.end_rendering();
         });

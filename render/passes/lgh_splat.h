@@ -4,6 +4,8 @@
 // counts come from the LGH header on the GPU (one indirect draw; a second one for the raw VPLs when
 // lgh.min_level = 0).
 #pragma once
+#include <string>
+
 #include "render/lgh/build.h"
 #include "render/passes/gbuffer.h"
 #include "render/passes/pass_env.h"
@@ -28,7 +30,26 @@ struct SplatOptions {
     // Interleaved sampling (render/passes/interleave.h): n x n tiles; n > 1 makes the G-buffer given to the splat
     // and the shadow trace the de-interleaved one, and their outputs de-interleaved images.
     uint32_t interleave = 1;
+    // Emission profile of the hierarchy's lights (shared/lgh_splat.h): cosine for VPLs, isotropic for the
+    // many-light point lights (render/passes/many_lights.h).
+    uint32_t profile = shared::k_lgh_profile_cosine;
+    // Names of a second splat in the same frame: "" for the VPLs' ("lgh-splat", "indirect.unshadowed", ...);
+    // "many" gives "many-lgh-splat", "many.indirect.unshadowed", ... (passes "<prefix>-", resources "<prefix>.").
+    std::string prefix;
+    // Draw the bounded lights in a second draw at their sphere's far depth with a "greater or equal" depth test
+    // instead of at the near depth with "less or equal": receivers behind the support cost nothing (lights in free
+    // space, supports that hold the eye). The same image (only B = 0 fragments are skipped), fewer rasterised
+    // fragments. Not with `count`.
+    bool far_cull = false;
 };
+
+// Pass and resource names of a splat, shadow trace or denoise with these options' prefix.
+inline std::string prefixed_pass(const SplatOptions& o, const std::string& name) {
+    return o.prefix.empty() ? name : o.prefix + "-" + name;
+}
+inline std::string prefixed_resource(const SplatOptions& o, const std::string& name) {
+    return o.prefix.empty() ? name : o.prefix + "." + name;
+}
 
 // The interleave layout of the options for a screen of width x height (shaders/shared/lgh_splat.h).
 shared::InterleaveLayout interleave_layout(const SplatOptions& o, uint32_t width, uint32_t height);

@@ -63,7 +63,7 @@ FrameLoop::~FrameLoop() = default;
 rt::Result<std::unique_ptr<FrameLoop>> FrameLoop::create(const FrameLoopOptions& options) {
     std::unique_ptr<FrameLoop> loop(new FrameLoop());
     loop->options_ = options;
-    GL_TRY_ASSIGN(loop->scene_, rt::load_scene(options.scene));
+    GL_TRY_ASSIGN(loop->scene_, rt::load_scene(options.scene, options.settings));   // arena.* shape the arena
     GL_TRY(check_vpl_budget(loop->scene_, options.settings));
     FrameLoop* self = loop.get();
     loop->schedule_.add(ecs::Phase::update, "animate", rt::animate);

@@ -10,6 +10,7 @@
 #include "ecs/components/mesh.h"
 #include "ecs/components/point_light.h"
 #include "ecs/components/transform.h"
+#include "ecs/components/vpl_emitter.h"
 #include "runtime/scene/animation.h"
 #include "runtime/scene/loader_transform.h"
 #include "runtime/scene/mesh_builder.h"
@@ -87,8 +88,16 @@ Scene make_arena(const ArenaOptions& opt) {
     s.registry.emplace<ecs::Transform>(sun, st);
     s.registry.emplace<ecs::DirectionalLight>(sun, ecs::DirectionalLight{glm::vec3(2.5f, 2.3f, 2.0f), 0.0f});
     s.registry.emplace<Name>(sun, Name{"sun"});
+    if (opt.sun_vpl_paths > 0) {   // the sun emits VPLs (indirect light through the VPLs' LGH)
+        ecs::VplEmitter em;
+        em.path_budget = opt.sun_vpl_paths;
+        em.max_bounces = 2;
+        em.seed = 7;
+        s.registry.emplace<ecs::VplEmitter>(sun, em);
+    }
 
-    // Small coloured point lights on circular paths.
+    // Small coloured point lights on circular paths; the total power does not depend on their count.
+    const float power_scale = opt.point_lights > 0 ? 300.0f / float(opt.point_lights) : 1.0f;
     for (uint32_t i = 0; i < opt.point_lights; ++i) {
         auto u = [&](uint32_t k) { return shared::u32_to_unit(shared::hash3(opt.seed, i, k)); };
         ecs::Entity e = s.registry.create();
@@ -105,8 +114,8 @@ Scene make_arena(const ArenaOptions& opt) {
         s.registry.emplace<Orbit>(e, o);
         const glm::vec3 colour(0.3f + 0.7f * u(9), 0.3f + 0.7f * u(10), 0.3f + 0.7f * u(11));
         ecs::PointLight pl;
-        pl.intensity = colour * (0.05f + 0.25f * u(12));
-        pl.range = 3.0f;  // small lights: beyond 3 m their light (and their shadow rays) are left out
+        pl.intensity = colour * (0.05f + 0.25f * u(12)) * power_scale;
+        pl.range = opt.light_range;  // small lights: beyond 3 m (default) their light and shadow rays are left out
         s.registry.emplace<ecs::PointLight>(e, pl);
         s.registry.emplace<Name>(e, Name{str("light-", i)});
     }
@@ -137,6 +146,14 @@ Scene make_arena(const ArenaOptions& opt) {
     s.registry.emplace<Name>(cam, Name{"camera"});
     s.camera = cam;
     return s;
+}
+
+ArenaOptions arena_options(const Settings& settings) {
+    ArenaOptions o;
+    o.point_lights = static_cast<uint32_t>(settings.integer("arena.lights"));
+    o.light_range = static_cast<float>(settings.real("arena.light_range"));
+    o.sun_vpl_paths = static_cast<uint32_t>(settings.integer("arena.sun_vpls"));
+    return o;
 }
 
 }  // namespace rt

@@ -141,4 +141,12 @@ Result<Scene> make_builtin_scene(std::string_view name) {
     return Error{str("unknown built-in scene '", name, "' (built-in scenes: ", names, ")")};
 }
 
+Result<Scene> make_builtin_scene(std::string_view name, const Settings& settings) {
+    if (name != "arena") return make_builtin_scene(name);
+    Scene s = make_arena(arena_options(settings));
+    for (const char* key : {"arena.lights", "arena.light_range", "arena.sun_vpls"})
+        if (settings.is_set(key)) GL_TRY(s.settings.set(key, settings.text(key), "built-in scene"));
+    return s;
+}
+
 }  // namespace rt

@@ -16,6 +16,9 @@
 namespace rt {
 
 Result<Scene> make_builtin_scene(std::string_view name);
+// With settings that shape a built-in scene as it is made (the arena's `arena.lights`, `arena.light_range`,
+// `arena.sun_vpls`); the others ignore them. The explicitly set ones are kept in the scene's settings.
+Result<Scene> make_builtin_scene(std::string_view name, const Settings& settings);
 std::vector<std::string> builtin_scene_names();
 
 }  // namespace rt

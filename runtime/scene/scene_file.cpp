@@ -640,17 +640,17 @@ std::string lowercase_extension(const std::string& path) {
 
 Result<Scene> load_scene_file(const std::string& path) { return Loader(path).run(); }
 
-Result<Scene> load_builtin_scene(const std::string& name) {
-    GL_TRY_ASSIGN(Scene scene, make_builtin_scene(name));
+Result<Scene> load_builtin_scene(const std::string& name, const Settings& overrides) {
+    GL_TRY_ASSIGN(Scene scene, make_builtin_scene(name, overrides));
     scene.source.kind = SceneSource::Kind::builtin;
     scene.source.reference = name;
     scene.source.base = loader::capture_base(scene);
     return scene;
 }
 
-Result<Scene> load_scene(const std::string& spec) {
+Result<Scene> load_scene(const std::string& spec, const Settings& overrides) {
     for (const std::string& n : builtin_scene_names())
-        if (n == spec) return load_builtin_scene(spec);
+        if (n == spec) return load_builtin_scene(spec, overrides);
     const std::string ext = lowercase_extension(spec);
     if (ext == ".json") return load_scene_file(spec);
     if (ext == ".gltf" || ext == ".glb") return load_gltf(spec);

@@ -64,10 +64,11 @@ Result<Scene> load_scene_file(const std::string& path);
 Status save_scene_file(const Scene& scene, const SceneFileInfo& info, const std::string& path);
 inline Status save_scene_file(const Scene& scene, const std::string& path) { return save_scene_file(scene, SceneFileInfo{}, path); }
 
-// A built-in scene with its source recorded (kind builtin), so that it can be saved as a scene file.
-Result<Scene> load_builtin_scene(const std::string& name);
+// A built-in scene with its source recorded (kind builtin), so that it can be saved as a scene file. `overrides`
+// (the command line's settings) shape the scenes that take settings: arena.lights, arena.light_range, arena.sun_vpls.
+Result<Scene> load_builtin_scene(const std::string& name, const Settings& overrides = {});
 
 // `--scene NAME|FILE`: a built-in scene name, a .json scene file or a .gltf/.glb file.
-Result<Scene> load_scene(const std::string& name_or_path);
+Result<Scene> load_scene(const std::string& name_or_path, const Settings& overrides = {});
 
 }  // namespace rt

@@ -14,6 +14,7 @@
 #include "bvh/traverse.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
+layout(constant_id = 0) const uint k_profile = 0u;   // k_lgh_profile_cosine (VPLs) or _isotropic (point lights)
 SCENE_FRAME(0)
 layout(set = 0, binding = 1, scalar) readonly buffer HeaderBuf { LghHeader hdr; };
 layout(set = 0, binding = 2, scalar) readonly buffer LightBuf { GridLight lights[]; };
@@ -59,6 +60,7 @@ void main() {
         p.eps2 = pc.eps2;
         p.min_level = pc.min_level;
         p.top_level = hdr.levels;
+        p.profile = k_profile;
         ShadowParams sh = ShadowParams(pc.samples, pc.shadow_min_level, pc.jitter, pc.frame_seed);
         InterleaveLayout il = InterleaveLayout(pc.interleave, pc.width, pc.height, pc.tile_w, pc.tile_h);
         uint pixel = interleave_hash_pixel(il, uvec2(px));      // the screen pixel's index

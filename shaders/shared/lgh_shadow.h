@@ -62,7 +62,7 @@ GRID_FN ShadowCandidate shadow_candidate(SplatParams sp, ShadowParams shp, uint 
     float e = rng_next(rng);
     vec3 t = vec3(raised_cosine(u0, a0), raised_cosine(u1, a1), raised_cosine(u2, a2));
     c.position = centre + t * spread * (shp.jitter * k_pi);
-    c.radiance = vpl_radiance(c.position, lgh_emission_normal(normal), intensity, x, n, albedo, sp.eps2) * b;
+    c.radiance = lgh_light_radiance(sp.profile, c.position, normal, intensity, x, n, albedo, sp.eps2) * b;
     c.weight = luminance(c.radiance);
     c.race = exponential_from_unit(e);
     return c;

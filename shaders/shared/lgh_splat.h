@@ -20,8 +20,15 @@ struct SplatParams {
     float eps2;        // G-term bound ε² (the same as the brute-force VPL sum's)
     uint min_level;    // finest level drawn: 0 = raw VPLs near the receiver, else 1
     uint top_level;    // L
-    uint pad0, pad1, pad2;
+    uint profile;      // emission profile of the hierarchy's lights: k_lgh_profile_cosine (VPLs) or _isotropic
+    uint pad1, pad2;
 };
+
+// Emission profiles. A hierarchy holds lights of one profile: VPLs are cosine emitters about their (averaged)
+// normal; point lights entering a hierarchy as many-light members (issue 18) emit isotropically, so their
+// hierarchy is built separately and splatted with the isotropic profile (vpl.h: isotropic_radiance).
+GRID_CONST uint k_lgh_profile_cosine = 0u;
+GRID_CONST uint k_lgh_profile_isotropic = 1u;
 
 // B_l(d) of a light of `level` centred at `centre` seen from x.
 GRID_FN float lgh_splat_blend(SplatParams p, uint level, vec3 centre, vec3 x) {
@@ -40,12 +47,20 @@ GRID_FN vec3 lgh_emission_normal(vec3 averaged) {
     return len > 0.0f ? averaged * (1.0f / sqrt(len)) : averaged;
 }
 
+// The unshadowed radiance at x (normal n, albedo) of a light at `centre` of the given profile: a cosine emitter
+// with the (averaged) normal, or an isotropic one (the normal is ignored). `intensity` is the flux it stands for.
+GRID_FN vec3 lgh_light_radiance(uint profile, vec3 centre, vec3 normal, vec3 intensity, vec3 x, vec3 n, vec3 albedo,
+                                float eps2) {
+    if (profile == k_lgh_profile_isotropic) return isotropic_radiance(centre, intensity, x, n, albedo, eps2);
+    return vpl_radiance(centre, lgh_emission_normal(normal), intensity, x, n, albedo, eps2);
+}
+
 // B_l(d) · the light's unshadowed radiance at x (normal n, albedo): 0 when B <= 0 or the light is behind x.
 GRID_FN vec3 lgh_splat_radiance(SplatParams p, uint level, vec3 centre, vec3 normal, vec3 intensity, vec3 x,
                                 vec3 n, vec3 albedo) {
     float b = lgh_splat_blend(p, level, centre, x);
     if (!(b > 0.0f)) return vec3(0.0f);
-    return vpl_radiance(centre, lgh_emission_normal(normal), intensity, x, n, albedo, p.eps2) * b;
+    return lgh_light_radiance(p.profile, centre, normal, intensity, x, n, albedo, p.eps2) * b;
 }
 
 // Extent of a light's support: 2 r_l, negative (unbounded) for the top level.
@@ -100,6 +115,18 @@ GRID_FN float splat_near_depth(mat4 view_proj, vec3 centre, float support) {
     vec3 p = centre - forward * support;
     vec4 c = view_proj * vec4(p.x, p.y, p.z, 1.0f);
     return c.w > 0.0f ? c.z / c.w : 0.0f;
+}
+
+// The depth (NDC z) of the support sphere's point farthest from the eye along the view axis: receivers behind it
+// lie outside the support (B = 0). A draw with a "greater or equal" depth test against it skips them (lights in
+// free space, supports that hold the eye and are drawn full screen). 1 (no culling) when that point
+// is not in front of the eye; beyond the far plane depth clamp keeps it at 1.
+GRID_FN float splat_far_depth(mat4 view_proj, vec3 centre, float support) {
+    vec4 r3 = splat_matrix_row(view_proj, 3);
+    vec3 forward = normalize(vec3(r3.x, r3.y, r3.z));
+    vec3 p = centre + forward * (support * 1.001f);
+    vec4 c = view_proj * vec4(p.x, p.y, p.z, 1.0f);
+    return c.w > 0.0f ? min(c.z / c.w, 1.0f) : 1.0f;
 }
 
 // ---------------------------------------------------------------------------------------------------

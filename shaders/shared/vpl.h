@@ -42,6 +42,24 @@ GRID_FN vec3 vpl_radiance(vec3 y, vec3 n_y, vec3 phi, vec3 x, vec3 n, vec3 albed
     return phi * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
 }
 
+// Isotropic emitters (point lights entering an LGH as many-light members, issue 18). A point light of radiant
+// intensity I (W/sr) emits flux Φ = 4π I in every direction alike: its radiant intensity toward x is Φ/(4π) with
+// no cosθ_y factor, and its contribution to the radiance leaving x is Φ·(ρ_x/π)·cosθ_x/(4π·(d² + ε²)). With
+// ε = 0 this is exactly the direct pass's unshadowed I·(ρ/π)·cosθ_x/d² (shared/lights.h, range 0). Φ is what the
+// hierarchy aggregates (trilinear weights conserve it), so grid lights of point lights keep the same units.
+GRID_CONST float k_isotropic_flux_per_intensity = 12.5663706143592f;   // 4π sr
+
+GRID_FN vec3 isotropic_flux(vec3 intensity) { return intensity * k_isotropic_flux_per_intensity; }
+
+GRID_FN vec3 isotropic_radiance(vec3 y, vec3 phi, vec3 x, vec3 n, vec3 albedo, float eps2) {
+    vec3 to_light = y - x;
+    float d2 = dot(to_light, to_light);
+    float d = sqrt(d2);
+    if (d <= 0.0f) return vec3(0.0f);
+    float cos_x = max(dot(n, to_light / d), 0.0f);
+    return phi * albedo * (0.25f * k_inv_pi * k_inv_pi * cos_x / (d2 + eps2));
+}
+
 GRID_FN vec3 vpl_contribution(Vpl v, vec3 x, vec3 n, vec3 albedo, float eps2) {
     return vpl_radiance(v.position, v.normal, v.flux, x, n, albedo, eps2);
 }

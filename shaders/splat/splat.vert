@@ -10,6 +10,12 @@
 
 layout(constant_id = 0) const bool k_raw_vpls = false;   // instances are the raw VPLs (level 0)
 layout(constant_id = 1) const bool k_reverse = false;    // grid lights drawn last to first (order-independence tests)
+// Far culling (SplatOptions::far_cull): 0 = one draw of every light (bounded quads at their sphere's near depth,
+// full-screen ones at depth 0, "less or equal": receivers in front of the sphere are skipped); 1 = the first of two
+// draws, the unbounded (top-level) lights only; 2 = the second draw, every bounded light standing at its sphere's far
+// depth under a "greater or equal" depth test (receivers behind the sphere are skipped: the better test for lights
+// floating in free space, whose supports mostly have the scene behind them, and for supports that hold the eye).
+layout(constant_id = 3) const uint k_far_pass = 0u;
 
 SCENE_FRAME(0)
 layout(set = 0, binding = 1, scalar) readonly buffer HeaderBuf { LghHeader hdr; };
@@ -34,6 +40,7 @@ void main() {
     p.eps2 = pc.eps2;
     p.min_level = pc.min_level;
     p.top_level = hdr.levels;
+    p.profile = k_lgh_profile_cosine;   // the support does not depend on the profile
     vec3 centre;
     uint level;
     if (k_raw_vpls) {
@@ -50,6 +57,12 @@ void main() {
     // of it. Full-screen quads stand at depth 0 and pass everywhere.
     bool full = rect == vec4(-1.0, -1.0, 1.0, 1.0);
     float z = full ? 0.0 : max(splat_near_depth(frame.camera.view_proj, centre, support), 0.0);
+    bool far_light = support >= 0.0;   // bounded support
+    if (k_far_pass == 1u && far_light) rect = vec4(1.0, 1.0, -1.0, -1.0);
+    if (k_far_pass == 2u) {
+        if (far_light) z = splat_far_depth(frame.camera.view_proj, centre, support);
+        else rect = vec4(1.0, 1.0, -1.0, -1.0);
+    }
     // Triangle-strip corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1); an empty rectangle collapses to a point.
     uint c = uint(gl_VertexIndex);
     // Interleaved sampling: light j of its level lights only tile j mod n^2; its screen rectangle moves into that

@@ -11,6 +11,7 @@
 #include "shared/lgh_splat.h"
 
 layout(constant_id = 0) const bool k_raw_vpls = false;
+layout(constant_id = 2) const uint k_profile = 0u;   // k_lgh_profile_cosine (VPLs) or _isotropic (point lights)
 
 layout(set = 0, binding = 2, scalar) readonly buffer LightBuf { GridLight lights[]; };
 layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
@@ -56,6 +57,7 @@ void main() {
         p.eps2 = pc.eps2;
         p.min_level = pc.min_level;
         p.top_level = v_top;
+        p.profile = k_profile;
         vec3 n = imageLoad(g_normal, px).xyz;
         vec3 albedo = imageLoad(g_albedo, px).rgb;
         // Interleaved sampling: the light's contribution x n^2 (its tile holds 1 / n^2 of the lights).
