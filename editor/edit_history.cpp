@@ -1,41 +1,13 @@
 #include "editor/edit_history.h"
 
+#include "ecs/components/same.h"
 #include "runtime/scene/scene.h"
 
 namespace editor {
 
 namespace {
 
-bool same(const ecs::Transform& a, const ecs::Transform& b) {
-    return a.position == b.position && a.rotation == b.rotation && a.scale == b.scale;
-}
-bool same(const ecs::PointLight& a, const ecs::PointLight& b) {
-    return a.intensity == b.intensity && a.range == b.range && a.radius == b.radius;
-}
-bool same(const ecs::SpotLight& a, const ecs::SpotLight& b) {
-    return a.intensity == b.intensity && a.range == b.range && a.inner_cone == b.inner_cone &&
-           a.outer_cone == b.outer_cone && a.radius == b.radius;
-}
-bool same(const ecs::DirectionalLight& a, const ecs::DirectionalLight& b) {
-    return a.irradiance == b.irradiance && a.angular_radius == b.angular_radius;
-}
-bool same(const ecs::AreaLight& a, const ecs::AreaLight& b) {
-    return a.radiance == b.radiance && a.width == b.width && a.height == b.height && a.two_sided == b.two_sided;
-}
-bool same(const ecs::VplEmitter& a, const ecs::VplEmitter& b) {
-    return a.light == b.light && a.path_budget == b.path_budget && a.max_bounces == b.max_bounces && a.seed == b.seed &&
-           a.enabled == b.enabled;
-}
-bool same(const ecs::Material& a, const ecs::Material& b) {
-    return a.albedo == b.albedo && a.emission == b.emission && a.albedo_texture == b.albedo_texture &&
-           a.material_id == b.material_id;
-}
-bool same(const ecs::Camera& a, const ecs::Camera& b) {
-    return a.fov_y == b.fov_y && a.z_near == b.z_near && a.z_far == b.z_far && a.aspect == b.aspect;
-}
-bool same(const ecs::Terrain& a, const ecs::Terrain& b) {
-    return a.height_field == b.height_field && a.cell_size == b.cell_size && a.height_scale == b.height_scale;
-}
+using ecs::same;
 
 template <class T>
 void take(const ecs::Registry& r, ecs::Entity e, std::optional<T>& out) {

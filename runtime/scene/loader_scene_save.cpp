@@ -13,6 +13,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "ecs/components/mesh.h"
+#include "ecs/components/same.h"
 #include "ecs/components/terrain.h"
 #include "runtime/scene/loader_base.h"
 #include "runtime/scene/loader_json.h"
@@ -65,26 +66,7 @@ glm::dvec3 euler_of(const glm::quat& q) {
     return exact + glm::dvec3(0.0);
 }
 
-bool same(const ecs::PointLight& a, const ecs::PointLight& b) {
-    return a.intensity == b.intensity && a.range == b.range && a.radius == b.radius;
-}
-bool same(const ecs::SpotLight& a, const ecs::SpotLight& b) {
-    return a.intensity == b.intensity && a.range == b.range && a.inner_cone == b.inner_cone &&
-           a.outer_cone == b.outer_cone && a.radius == b.radius;
-}
-bool same(const ecs::DirectionalLight& a, const ecs::DirectionalLight& b) {
-    return a.irradiance == b.irradiance && a.angular_radius == b.angular_radius;
-}
-bool same(const ecs::AreaLight& a, const ecs::AreaLight& b) {
-    return a.radiance == b.radiance && a.width == b.width && a.height == b.height && a.two_sided == b.two_sided;
-}
-bool same(const ecs::Camera& a, const ecs::Camera& b) {
-    return a.fov_y == b.fov_y && a.z_near == b.z_near && a.z_far == b.z_far && a.aspect == b.aspect;
-}
-bool same(const ecs::VplEmitter& a, const ecs::VplEmitter& b) {
-    return a.light == b.light && a.path_budget == b.path_budget && a.max_bounces == b.max_bounces && a.seed == b.seed &&
-           a.enabled == b.enabled;
-}
+using ecs::same;
 bool same(const KeyframeTrack& a, const KeyframeTrack& b) {
     if (a.loop != b.loop || a.keys.size() != b.keys.size()) return false;
     for (std::size_t i = 0; i < a.keys.size(); ++i) {
