@@ -1,8 +1,36 @@
 #include "tests/support/render_test.h"
 
+#include <gtest/gtest.h>
+
 #include "runtime/metrics/image_diff.h"
 
 namespace test {
+
+GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int width, int height,
+                          const rt::Settings& settings, std::vector<std::string> exports) {
+    RenderSetup setup;
+    setup.width = width;
+    setup.height = height;
+    setup.settings = settings;
+    auto snap = snapshot_of(scene, setup);
+    if (!snap) {
+        ADD_FAILURE() << snap.error().message;
+        return {};
+    }
+    auto gpu = render::GpuRenderer::create(ctx);
+    if (!gpu) {
+        ADD_FAILURE() << gpu.error().message;
+        return {};
+    }
+    render::FrameRequest req;
+    req.exports = std::move(exports);
+    auto out = (*gpu)->render(*snap, req);
+    if (!out) {
+        ADD_FAILURE() << out.error().message;
+        return {std::move(*snap), {}};
+    }
+    return {std::move(*snap), std::move(*out)};
+}
 
 rt::Result<render::FrameSnapshot> snapshot_of(const rt::Scene& scene, const RenderSetup& setup) {
     render::Extractor ex;

@@ -33,6 +33,15 @@ struct RenderSetup {
 // Extracts one snapshot of `scene` (fresh extractor: everything counts as changed).
 rt::Result<render::FrameSnapshot> snapshot_of(const rt::Scene& scene, const RenderSetup& setup);
 
+// One frame of `scene` at size x size on a fresh GPU renderer of `ctx` (everything counts as changed): its snapshot
+// and outputs with the stage outputs `exports`; a failure to extract or render is a test failure.
+struct GpuFrame {
+    render::FrameSnapshot snap;
+    render::FrameOutputs out;
+};
+GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int width, int height,
+                          const rt::Settings& settings, std::vector<std::string> exports = {});
+
 // 1 where the pixel and its 8 neighbours show the same instance in both id images (r = instance + 1), else 0.
 std::vector<uint8_t> interior_mask(const rt::Image& ids_a, const rt::Image& ids_b);
 // Pixels that show geometry (r > 0) in an id image.

@@ -36,26 +36,12 @@ rt::Settings settings(const std::string& n, bool shadows, const std::string& vpl
     return s;
 }
 
-struct Frame {
-    render::FrameSnapshot snap;
-    render::FrameOutputs out;
-};
+using Frame = test::GpuFrame;
 
 Frame render_gpu(render::vk::Context& ctx, int w, int h, const rt::Settings& s, std::vector<std::string> exports) {
     auto scene = rt::make_builtin_scene("cornell");
     EXPECT_TRUE(scene.ok());
-    test::RenderSetup setup;
-    setup.width = w;
-    setup.height = h;
-    setup.settings = s;
-    auto snap = test::snapshot_of(*scene, setup);
-    EXPECT_TRUE(snap.ok()) << snap.error().message;
-    render::FrameRequest req;
-    req.exports = std::move(exports);
-    auto gpu = render::GpuRenderer::create(ctx);
-    auto g = (*gpu)->render(*snap, req);
-    EXPECT_TRUE(g.ok()) << g.error().message;
-    return {std::move(*snap), std::move(*g)};
+    return test::render_gpu_frame(ctx, *scene, w, h, s, std::move(exports));
 }
 
 render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::string& prefix) {

@@ -23,24 +23,11 @@ namespace {
 using test::buffer_of;
 using test::GpuTest;
 
-struct Frame {
-    render::FrameSnapshot snap;
-    render::FrameOutputs out;
-};
+using Frame = test::GpuFrame;
 
 Frame render_gpu(render::vk::Context& ctx, const rt::Scene& scene, int size, const rt::Settings& settings,
                  std::vector<std::string> exports = {}) {
-    test::RenderSetup setup;
-    setup.width = setup.height = size;
-    setup.settings = settings;
-    auto snap = test::snapshot_of(scene, setup);
-    EXPECT_TRUE(snap.ok()) << snap.error().message;
-    render::FrameRequest req;
-    req.exports = std::move(exports);
-    auto gpu = render::GpuRenderer::create(ctx);
-    auto g = (*gpu)->render(*snap, req);
-    EXPECT_TRUE(g.ok()) << g.error().message;
-    return {std::move(*snap), std::move(*g)};
+    return test::render_gpu_frame(ctx, scene, size, size, settings, std::move(exports));
 }
 
 rt::Scene arena(uint32_t lights, float range = 0.0f, bool sun = true) {

@@ -34,24 +34,11 @@ rt::Settings shadow_settings(const std::string& vpls, const std::string& samples
     return s;
 }
 
-struct Frame {
-    render::FrameSnapshot snap;
-    render::FrameOutputs out;
-};
+using Frame = test::GpuFrame;
 
 Frame render_gpu(render::vk::Context& ctx, const rt::Scene& scene, int size, const rt::Settings& settings,
                  std::vector<std::string> exports = {}) {
-    test::RenderSetup setup;
-    setup.width = setup.height = size;
-    setup.settings = settings;
-    auto snap = test::snapshot_of(scene, setup);
-    EXPECT_TRUE(snap.ok()) << snap.error().message;
-    render::FrameRequest req;
-    req.exports = std::move(exports);
-    auto gpu = render::GpuRenderer::create(ctx);
-    auto g = (*gpu)->render(*snap, req);
-    EXPECT_TRUE(g.ok()) << g.error().message;
-    return {std::move(*snap), std::move(*g)};
+    return test::render_gpu_frame(ctx, scene, size, size, settings, std::move(exports));
 }
 
 rt::Scene builtin(const char* name) {
