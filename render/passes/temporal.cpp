@@ -5,6 +5,13 @@
 
 namespace render::passes {
 
+namespace {
+// The history images: written and read by the passes, cleared and downloaded by transfers.
+constexpr VkImageUsageFlags k_history_usage =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+constexpr VkFormat k_f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
+}  // namespace
+
 TemporalOptions temporal_options(const FrameSnapshot& snap) {
     TemporalOptions o;
     const rt::Settings& s = snap.settings;
@@ -22,13 +29,10 @@ TemporalOptions temporal_options(const FrameSnapshot& snap) {
 
 rt::Status TemporalHistory::reserve(vk::Context& ctx, uint32_t w, uint32_t h) {
     if (w == width_ && h == height_) return {};
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-    GL_TRY_ASSIGN(s_, graph::PersistentImage::create(ctx, {f32x4, w, h, usage, "temporal.s"}));
-    GL_TRY_ASSIGN(u_, graph::PersistentImage::create(ctx, {f32x4, w, h, usage, "temporal.u"}));
-    GL_TRY_ASSIGN(surface_, graph::PersistentImage::create(ctx, {f32x4, w, h, usage, "temporal.surface"}));
-    GL_TRY_ASSIGN(state_, graph::PersistentImage::create(ctx, {VK_FORMAT_R32G32B32A32_UINT, w, h, usage, "temporal.state"}));
+    GL_TRY_ASSIGN(s_, graph::PersistentImage::create(ctx, {k_f32x4, w, h, k_history_usage, "temporal.s"}));
+    GL_TRY_ASSIGN(u_, graph::PersistentImage::create(ctx, {k_f32x4, w, h, k_history_usage, "temporal.u"}));
+    GL_TRY_ASSIGN(surface_, graph::PersistentImage::create(ctx, {k_f32x4, w, h, k_history_usage, "temporal.surface"}));
+    GL_TRY_ASSIGN(state_, graph::PersistentImage::create(ctx, {VK_FORMAT_R32G32B32A32_UINT, w, h, k_history_usage, "temporal.state"}));
     width_ = w;
     height_ = h;
     written_last_frame_ = false;
@@ -38,10 +42,8 @@ rt::Status TemporalHistory::reserve(vk::Context& ctx, uint32_t w, uint32_t h) {
 
 rt::Status TemporalHistory::reserve_indirect(vk::Context& ctx) {
     if (indirect_width_ == width_ && indirect_height_ == height_) return {};
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     GL_TRY_ASSIGN(indirect_, graph::PersistentImage::create(
-                                 ctx, {VK_FORMAT_R32G32B32A32_SFLOAT, width_, height_, usage, "temporal.indirect"}));
+                                 ctx, {k_f32x4, width_, height_, k_history_usage, "temporal.indirect"}));
     indirect_width_ = width_;
     indirect_height_ = height_;
     indirect_written_last_frame_ = false;
