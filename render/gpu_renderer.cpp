@@ -10,6 +10,7 @@
 
 #include "render/bvh/gpu_scene.h"
 #include "render/gpu/gpu_scene.h"
+#include "render/memory_budget.h"
 #include "render/graph/vulkan_backend.h"
 #include "render/passes/direct.h"
 #include "render/passes/gbuffer.h"
@@ -29,6 +30,7 @@
 #include "render/scene_geometry.h"
 #include "render/vk/buffer.h"
 #include "render/vk/context.h"
+#include "render/vk/memory.h"
 #include "render/vpl_plan.h"
 
 namespace render {
@@ -123,8 +125,7 @@ struct GpuRenderer::Impl {
                                         const lgh::LghParams& params) {
         if (!v.generated && lgh_storage.built() && params == lgh_params && lgh_storage.capacity().vpls >= v.capacity)
             return lgh::import_lgh(g, lgh_storage);
-        if (!lgh_storage.header() || lgh_storage.capacity().vpls < v.capacity ||
-            lgh_storage.capacity().accumulation != params.accumulation)
+        if (!lgh_storage.holds(v.capacity, params.accumulation))
             GL_TRY(lgh_storage.reserve(ctx, lgh::estimate_capacity(v.capacity, params.accumulation)));
         lgh::LghInput in;
         in.vpls = v.vpls;
@@ -134,6 +135,57 @@ struct GpuRenderer::Impl {
     }
 
     bool count_overdraw = false;   // this frame counts the splat's fragments (FrameRequest::stats)
+
+    // The memory budget (render/memory_budget.h). The storages the settings size, as they hold now:
+    MemoryEstimate held_storage() const {
+        MemoryEstimate e;
+        e.add("vpls", vpl_storage.memory_bytes());
+        e.add("lgh", lgh_storage.memory_bytes());
+        e.add("many_lights", passes::many_light_memory_bytes(many_lights));
+        e.add("temporal_history", temporal.memory_bytes());
+        return e;
+    }
+    // ... and as this frame will reserve them, following build()'s choices (nothing allocated).
+    rt::Result<MemoryEstimate> planned_storage(const FrameSnapshot& snap) {
+        MemoryEstimate e;
+        const std::string gi = snap.gi();
+        const bool vpls = (gi == "ir" || gi == "lgh") && !snap.emitters.empty();
+        uint64_t vpl_bytes = vpl_storage.memory_bytes(), lgh_bytes = lgh_storage.memory_bytes();
+        uint64_t temporal_bytes = temporal.memory_bytes();
+        lgh::LghParams params;
+        GL_TRY_ASSIGN(params, lgh::params_from_settings(snap.settings, snap.scene_radius));
+        if (vpls) {
+            GL_TRY_ASSIGN(const VplPlan plan, plan_vpl_paths(snap));
+            GL_TRY_ASSIGN(vpl_bytes, vpl_storage.memory_bytes_after(ctx, plan.capacity, plan.emitters.size()));
+            const uint32_t capacity = vpl_storage.capacity_after(plan.capacity);
+            if (gi == "lgh" && !lgh_storage.holds(capacity, params.accumulation)) {
+                GL_TRY_ASSIGN(lgh_bytes, lgh_storage.memory_bytes_after(ctx, lgh::estimate_capacity(capacity, params.accumulation)));
+            }
+            const passes::TemporalOptions to = passes::temporal_options(snap);
+            if (gi == "lgh" && to.enabled && passes::splat_options(snap).shadow_samples > 0) {
+                GL_TRY_ASSIGN(temporal_bytes, temporal.memory_bytes_after(ctx, uint32_t(snap.width), uint32_t(snap.height),
+                                                                          to.indirect));
+            }
+        }
+        uint64_t many_bytes = passes::many_light_memory_bytes(many_lights);
+        const lgh::ManyLights many = lgh::many_light_members(snap);
+        if (!many.empty()) {
+            GL_TRY_ASSIGN(many_bytes, passes::many_light_memory_after(ctx, many_lights, uint32_t(many.members.size()),
+                                                                      params.accumulation));
+        }
+        e.add("vpls", vpl_bytes);
+        e.add("lgh", lgh_bytes);
+        e.add("many_lights", many_bytes);
+        e.add("temporal_history", temporal_bytes);
+        return e;
+    }
+    // Everything else the allocator holds (scene, BVH, counters, terrain): used bytes less the pooled transients
+    // and the storages above.
+    uint64_t other_resident() const {
+        const uint64_t used = ctx.allocator().stats().used_bytes;
+        const uint64_t known = backend.pool().memory_bytes() + held_storage().total();
+        return used > known ? used - known : 0;
+    }
 
     // The frame's graph: which passes exist is decided from the snapshot.
     struct Frame {
@@ -354,6 +406,13 @@ rt::Status scan_non_finite(const graph::FrameGraph& g, const std::map<std::strin
 rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& snap, const FrameRequest& request,
                                      bool& lgh_overflowed) {
     lgh_overflowed = false;
+    // The memory budget, first before anything of this frame is allocated or uploaded: the storage the
+    // settings size, what is resident, and last frame's transients as this frame's.
+    const uint64_t budget = memory_budget_bytes(snap.settings, m.ctx.info().heap_size);
+    GL_TRY_ASSIGN(MemoryEstimate planned, m.planned_storage(snap));
+    planned.add("resident", m.other_resident());
+    planned.add("transients", m.backend.pool().memory_bytes());
+    GL_TRY(check_memory_budget(planned, budget, snap.settings, "the frame's storage"));
     GL_TRY(m.update(snap));
     graph::FrameGraph g(static_cast<uint32_t>(snap.width), static_cast<uint32_t>(snap.height));
     m.count_overdraw = request.stats;
@@ -388,10 +447,27 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         if (!f.history_name(it->second)) g.export_resource(it->second);   // the history is read from its owner
     }
     GL_TRY(g.compile());
+    // ... then before the graph allocates its transients: everything resident now plus this plan's transients.
+    MemoryEstimate need = m.held_storage();
+    need.add("resident", m.other_resident());
+    GL_TRY_ASSIGN(const std::vector<MemoryItem> transients, plan_transients(m.ctx, g.plan()));
+    uint64_t transient_bytes = 0;
+    for (const MemoryItem& it : transients) {
+        need.add(it.resource, it.bytes);
+        transient_bytes += it.bytes;
+    }
+    GL_TRY(check_memory_budget(need, budget, snap.settings, "the frame"));
     GL_TRY_ASSIGN(graph::ExecuteResult ex, m.backend.execute(g));
     m.temporal.end_frame(g, f.temporal, f.temporal_indirect);
 
     FrameOutputs out;
+    constexpr double k_mib = 1024.0 * 1024.0;
+    out.counters["memory.budget_mib"] = double(budget) / k_mib;
+    out.counters["memory.frame_mib"] = double(need.total()) / k_mib;
+    for (const MemoryItem& it : planned.items()) out.counters["memory.planned." + it.resource] = double(it.bytes);
+    for (const char* storage : {"vpls", "lgh", "many_lights", "temporal_history", "resident"})
+        out.counters[rt::str("memory.frame.", storage)] = double(need.bytes(storage));
+    out.counters["memory.frame.transients"] = double(transient_bytes);
     out.plan = g.plan().dump();
     out.culled = ex.culled;
     for (const auto& t : ex.timings) out.passes.push_back({t.name, t.gpu_ms});

@@ -69,6 +69,9 @@ const SettingSpec k_table[] = {
     {"temporal.light_threshold", T::real, "0.005", 0, 1000, "", "on a frame whose emitters changed (LGH rebuilt), relative change of a pixel's unshadowed splat that drops its history"},
     {"spp", T::integer, "64", 1, 1 << 20, "", "samples per pixel of the CPU path tracer (gi=pathtrace)"},
     {"pt.max_depth", T::integer, "64", 1, 1024, "", "most bounces of a path-tracer path (Russian roulette ends most earlier)"},
+    {"gpu.memory_budget", T::integer, "0", 0, 1 << 24, "",
+     "device memory a frame may need, in MiB (0 = the device's largest device-local heap); a frame over it is not "
+     "started and the error names the largest resources (render/memory_budget.h)"},
     {"seed", T::integer, "0", 0, 4294967295.0, "", "base seed of every random number (counter-based hash)"},
     {"exposure", T::real, "0", -32, 32, "", "exposure in stops applied before tone mapping"},
 };

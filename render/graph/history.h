@@ -30,6 +30,7 @@ public:
     const ImportedImage& current() const { return slots_[current_]; }
     // The owned image holding last frame's result (after end_frame: what the frame just wrote).
     const vk::Image& previous_image() const { return images_[current_ ^ 1]; }
+    uint64_t memory_bytes() const { return images_[0].memory_bytes() + images_[1].memory_bytes(); }
 
 private:
     ImportedImage slots_[2];

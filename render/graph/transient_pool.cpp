@@ -37,6 +37,12 @@ rt::Result<TransientPool::Entry*> TransientPool::acquire(const ResourceKey& key,
     return best;
 }
 
+uint64_t TransientPool::memory_bytes() const {
+    uint64_t bytes = 0;
+    for (const auto& e : entries_) bytes += e->buffer.memory_bytes() + e->image.memory_bytes();
+    return bytes;
+}
+
 void TransientPool::collect(uint64_t frame) {
     std::erase_if(entries_, [&](const std::unique_ptr<Entry>& e) { return frame > e->last_frame + max_idle_; });
 }

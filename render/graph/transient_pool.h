@@ -31,6 +31,7 @@ public:
     void collect(uint64_t frame);
 
     size_t size() const { return entries_.size(); }
+    uint64_t memory_bytes() const;   // device memory its entries hold
     uint32_t created() const { return next_id_; }
 
 private:

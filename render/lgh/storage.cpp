@@ -1,6 +1,7 @@
 #include "render/lgh/storage.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -11,9 +12,24 @@ namespace {
 
 constexpr const char* k_names[6] = {"lgh.header", "lgh.bits", "lgh.ranks", "lgh.keys", "lgh.sums", "lgh.lights"};
 
-rt::Result<vk::Buffer> make(vk::Context& ctx, VkDeviceSize size, const char* name,
-                            VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) {
-    return vk::Buffer::create(ctx, {std::max<VkDeviceSize>(size, 16), usage, vk::MemoryUsage::gpu, name});
+// The six buffers of a storage of `capacity` (header, bits, ranks, keys, sums, lights), named with `prefix`.
+rt::Result<std::array<vk::BufferDesc, 6>> buffer_descs(LghCapacity capacity, const std::string& prefix) {
+    if (capacity.max_levels < 1 || capacity.max_levels > shared::k_lgh_max_levels)
+        return rt::Error{rt::str("LGH storage: ", capacity.max_levels, " levels (1..", shared::k_lgh_max_levels, ")")};
+    const BitmapLayout b = bitmap_layout(capacity.max_levels);
+    const uint64_t v = std::max(capacity.vertices, 1u);
+    const uint64_t sums_bytes = v * sums_bytes_per_vertex(capacity.accumulation);
+    if (sums_bytes > (uint64_t(1) << 31))
+        return rt::Error{rt::str("LGH storage: ", v, " vertices need ", sums_bytes, " bytes of raw sums (over 2 GiB)")};
+    const VkDeviceSize sizes[6] = {sizeof(shared::LghHeader), (uint64_t(b.total_words) + 1) * 4,
+                                   (uint64_t(b.total_words) + 1) * 4, v * 4, sums_bytes, v * sizeof(shared::GridLight)};
+    std::array<vk::BufferDesc, 6> d;
+    for (int i = 0; i < 6; ++i)
+        d[i] = {std::max<VkDeviceSize>(sizes[i], 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                prefix + k_names[i]};
+    // The build's read-only shaders read the header as a uniform buffer (shaders/lgh/common.glsl).
+    d[0].usage |= VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    return d;
 }
 
 }  // namespace
@@ -24,25 +40,31 @@ rt::Result<LghStorage> LghStorage::create(vk::Context& ctx, const LghCapacity& c
     return s;
 }
 
+uint64_t LghStorage::memory_bytes() const {
+    return header_.memory_bytes() + bits_.memory_bytes() + ranks_.memory_bytes() + keys_.memory_bytes() +
+           sums_.memory_bytes() + lights_.memory_bytes();
+}
+
+rt::Result<uint64_t> LghStorage::memory_bytes_after(vk::Context& ctx, const LghCapacity& capacity) const {
+    if (header_ && capacity == capacity_) return memory_bytes();
+    GL_TRY_ASSIGN(const auto descs, buffer_descs(capacity, prefix_));
+    uint64_t bytes = 0;
+    for (const vk::BufferDesc& d : descs) {
+        GL_TRY_ASSIGN(const VkDeviceSize b, vk::buffer_memory_bytes(ctx, d));
+        bytes += b;
+    }
+    return bytes;
+}
+
 rt::Status LghStorage::reserve(vk::Context& ctx, const LghCapacity& capacity) {
     if (header_ && capacity == capacity_) return {};
-    if (capacity.max_levels < 1 || capacity.max_levels > shared::k_lgh_max_levels)
-        return rt::Error{rt::str("LGH storage: ", capacity.max_levels, " levels (1..", shared::k_lgh_max_levels, ")")};
+    GL_TRY_ASSIGN(const auto descs, buffer_descs(capacity, prefix_));
     capacity_ = capacity;
     capacity_.vertices = std::max(capacity_.vertices, 1u);
-    const BitmapLayout b = layout();
-    const uint64_t v = capacity_.vertices;
-    const uint64_t sums_bytes = v * sums_bytes_per_vertex(capacity_.accumulation);
-    if (sums_bytes > (uint64_t(1) << 31))
-        return rt::Error{rt::str("LGH storage: ", v, " vertices need ", sums_bytes, " bytes of raw sums (over 2 GiB)")};
-    // The build's read-only shaders read the header as a uniform buffer (shaders/lgh/common.glsl).
-    GL_TRY_ASSIGN(header_, make(ctx, sizeof(shared::LghHeader), (prefix_ + k_names[0]).c_str(),
-                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT));
-    GL_TRY_ASSIGN(bits_, make(ctx, (uint64_t(b.total_words) + 1) * 4, (prefix_ + k_names[1]).c_str()));
-    GL_TRY_ASSIGN(ranks_, make(ctx, (uint64_t(b.total_words) + 1) * 4, (prefix_ + k_names[2]).c_str()));
-    GL_TRY_ASSIGN(keys_, make(ctx, v * 4, (prefix_ + k_names[3]).c_str()));
-    GL_TRY_ASSIGN(sums_, make(ctx, sums_bytes, (prefix_ + k_names[4]).c_str()));
-    GL_TRY_ASSIGN(lights_, make(ctx, v * sizeof(shared::GridLight), (prefix_ + k_names[5]).c_str()));
+    vk::Buffer* bufs[6] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_};
+    for (int i = 0; i < 6; ++i) {
+        GL_TRY_ASSIGN(*bufs[i], vk::Buffer::create(ctx, descs[i]));
+    }
     // A header with no levels until the first build, so an import before it reads as empty.
     shared::LghHeader h{};
     GL_TRY(vk::upload(ctx, header_, &h, sizeof(h)));

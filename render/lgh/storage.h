@@ -53,6 +53,14 @@ public:
     // A build has been executed into these buffers (set by end_frame() after a build, cleared by reserve()).
     bool built() const { return built_; }
     uint64_t bytes() const;   // all persistent buffers
+    // Whether it can hold the hierarchy of `vpls` VPLs accumulated as `acc` without a reserve().
+    bool holds(uint32_t vpls, Accumulation acc) const {
+        return header_ && capacity_.vpls >= vpls && capacity_.accumulation == acc;
+    }
+    // Device memory its buffers hold; and what they will hold after reserve(capacity) (asked of the driver,
+    // nothing allocated): for the memory budget.
+    uint64_t memory_bytes() const;
+    rt::Result<uint64_t> memory_bytes_after(vk::Context& ctx, const LghCapacity& capacity) const;
 
     // Imports every buffer into `graph` under "lgh.*" names, in the state the last frame left it.
     LghHandles import_into(graph::FrameGraph& graph);

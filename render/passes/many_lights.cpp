@@ -13,20 +13,30 @@ bool same_vpls(const std::vector<shared::Vpl>& a, const std::vector<shared::Vpl>
 }
 
 // Uploads the members when they differ from what the buffer holds; returns whether it did.
+// The member buffer's capacity for n members: the storage's own while it suffices, else doubled from it.
+uint32_t member_capacity(const ManyLightStorage& s, uint32_t n) {
+    if (s.vpls && s.capacity >= n) return s.capacity;
+    uint32_t cap = std::max<uint32_t>(s.capacity, 64);
+    while (cap < n) cap *= 2;
+    return cap;
+}
+vk::BufferDesc members_desc(uint32_t capacity) {
+    return {VkDeviceSize(capacity) * sizeof(shared::Vpl), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+            "many.vpls"};
+}
+const vk::BufferDesc k_count_desc{16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu, "many.vpls.count"};
+// Point lights fill volumes, not surfaces: more stored vertices per light than VPLs need.
+constexpr double k_vertices_per_member = 4.0;
+
 rt::Result<bool> upload_members(vk::Context& ctx, ManyLightStorage& s, const std::vector<shared::Vpl>& v) {
     if (s.valid && same_vpls(v, s.uploaded)) return false;
     const uint32_t n = static_cast<uint32_t>(v.size());
     if (!s.vpls || s.capacity < n) {
-        uint32_t cap = std::max<uint32_t>(s.capacity, 64);
-        while (cap < n) cap *= 2;
-        GL_TRY_ASSIGN(s.vpls, vk::Buffer::create(ctx, {VkDeviceSize(cap) * sizeof(shared::Vpl),
-                                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
-                                                       "many.vpls"}));
-        s.capacity = cap;
+        s.capacity = member_capacity(s, n);
+        GL_TRY_ASSIGN(s.vpls, vk::Buffer::create(ctx, members_desc(s.capacity)));
     }
     if (!s.count) {
-        GL_TRY_ASSIGN(s.count, vk::Buffer::create(ctx, {16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
-                                                        "many.vpls.count"}));
+        GL_TRY_ASSIGN(s.count, vk::Buffer::create(ctx, k_count_desc));
     }
     if (n) GL_TRY(vk::upload(ctx, s.vpls, v.data(), VkDeviceSize(n) * sizeof(shared::Vpl)));
     const uint32_t count[4] = {n, 0, 0, 0};
@@ -39,6 +49,31 @@ rt::Result<bool> upload_members(vk::Context& ctx, ManyLightStorage& s, const std
 }
 
 }  // namespace
+
+uint64_t many_light_memory_bytes(const ManyLightStorage& s) {
+    return s.vpls.memory_bytes() + s.count.memory_bytes() + s.lgh.memory_bytes();
+}
+
+rt::Result<uint64_t> many_light_memory_after(vk::Context& ctx, const ManyLightStorage& s, uint32_t members,
+                                             lgh::Accumulation acc) {
+    const uint32_t cap = member_capacity(s, members);
+    uint64_t bytes = 0;
+    if (s.vpls && cap == s.capacity) {
+        bytes += s.vpls.memory_bytes();
+    } else {
+        GL_TRY_ASSIGN(const VkDeviceSize b, vk::buffer_memory_bytes(ctx, members_desc(cap)));
+        bytes += b;
+    }
+    if (s.count) {
+        bytes += s.count.memory_bytes();
+    } else {
+        GL_TRY_ASSIGN(const VkDeviceSize b, vk::buffer_memory_bytes(ctx, k_count_desc));
+        bytes += b;
+    }
+    if (s.lgh.holds(cap, acc)) return bytes + s.lgh.memory_bytes();
+    GL_TRY_ASSIGN(const uint64_t l, s.lgh.memory_bytes_after(ctx, lgh::estimate_capacity(cap, acc, k_vertices_per_member)));
+    return bytes + l;
+}
 
 SplatOptions many_light_splat_options(const FrameSnapshot& snap) {
     SplatOptions o = splat_options(snap);
@@ -80,9 +115,9 @@ rt::Result<ManyLightFrame> add_many_lights(graph::FrameGraph& g, PassEnv& env, c
     if (!uploaded && ls.built() && f.params == storage.lgh_params && ls.capacity().vpls >= storage.capacity) {
         f.lgh = lgh::import_lgh(g, ls);
     } else {
-        if (!ls.header() || ls.capacity().vpls < storage.capacity || ls.capacity().accumulation != f.params.accumulation)
-            // Point lights fill volumes, not surfaces: more stored vertices per light than VPLs need.
-            GL_TRY(ls.reserve(env.ctx, lgh::estimate_capacity(storage.capacity, f.params.accumulation, 4.0)));
+        if (!ls.holds(storage.capacity, f.params.accumulation))
+            GL_TRY(ls.reserve(env.ctx, lgh::estimate_capacity(storage.capacity, f.params.accumulation,
+                                                              k_vertices_per_member)));
         lgh::LghInput in;
         in.vpls = f.vpls.vpls;
         in.count = f.vpls.count;

@@ -37,6 +37,12 @@ struct ManyLightStorage {
     lgh::LghParams lgh_params;          // of the hierarchy in `lgh`
 };
 
+// Device memory the storage holds; and what it will hold after a frame with `members` members whose hierarchy
+// accumulates as `acc` (asked of the driver, nothing allocated): for the memory budget.
+uint64_t many_light_memory_bytes(const ManyLightStorage& s);
+rt::Result<uint64_t> many_light_memory_after(vk::Context& ctx, const ManyLightStorage& s, uint32_t members,
+                                             lgh::Accumulation acc);
+
 struct ManyLightFrame {
     VplHandles vpls;                    // the members' buffer as graph resources ("many.vpls", "many.vpls.count")
     lgh::LghHandles lgh;

@@ -27,6 +27,28 @@ TemporalOptions temporal_options(const FrameSnapshot& snap) {
     return o;
 }
 
+uint64_t TemporalHistory::memory_bytes() const {
+    return s_.memory_bytes() + u_.memory_bytes() + surface_.memory_bytes() + state_.memory_bytes() +
+           indirect_.memory_bytes();
+}
+
+rt::Result<uint64_t> TemporalHistory::memory_bytes_after(vk::Context& ctx, uint32_t w, uint32_t h, bool indirect) const {
+    const bool kept = w == width_ && h == height_;
+    uint64_t bytes = 0;
+    if (kept) {
+        bytes = s_.memory_bytes() + u_.memory_bytes() + surface_.memory_bytes() + state_.memory_bytes();
+    } else {   // two images (this frame's and last frame's) per history
+        GL_TRY_ASSIGN(const VkDeviceSize f, vk::image_memory_bytes(ctx, {k_f32x4, w, h, k_history_usage, "temporal"}));
+        GL_TRY_ASSIGN(const VkDeviceSize u, vk::image_memory_bytes(ctx, {VK_FORMAT_R32G32B32A32_UINT, w, h,
+                                                                         k_history_usage, "temporal.state"}));
+        bytes = 2 * (3 * f + u);
+    }
+    // The final indirect's images are kept unless reserve_indirect() recreates them at the new size.
+    if (!indirect || (indirect_width_ == w && indirect_height_ == h)) return bytes + indirect_.memory_bytes();
+    GL_TRY_ASSIGN(const VkDeviceSize f, vk::image_memory_bytes(ctx, {k_f32x4, w, h, k_history_usage, "temporal.indirect"}));
+    return bytes + 2 * f;
+}
+
 rt::Status TemporalHistory::reserve(vk::Context& ctx, uint32_t w, uint32_t h) {
     if (w == width_ && h == height_) return {};
     GL_TRY_ASSIGN(s_, graph::PersistentImage::create(ctx, {k_f32x4, w, h, k_history_usage, "temporal.s"}));

@@ -39,6 +39,10 @@ public:
     // After a frame: keeps the images' states and swaps them when this frame filtered (`filtered`; the final
     // indirect's when `filtered_indirect`), and records whether the next frame may read them.
     void end_frame(const graph::FrameGraph& g, bool filtered, bool filtered_indirect);
+    // Device memory its images hold; and what they will hold after reserve(w, h) (and reserve_indirect() when
+    // `indirect`), asked of the driver, nothing allocated: for the memory budget.
+    uint64_t memory_bytes() const;
+    rt::Result<uint64_t> memory_bytes_after(vk::Context& ctx, uint32_t w, uint32_t h, bool indirect) const;
     // The next frame must not read the history (e.g. the frame is rendered again after an LGH refit).
     void invalidate() { written_last_frame_ = indirect_written_last_frame_ = false; }
 

@@ -5,14 +5,44 @@
 
 namespace render::passes {
 
+namespace {
+
+vk::BufferDesc vpls_desc(uint32_t capacity) {
+    return {VkDeviceSize(std::max<uint32_t>(capacity, 1)) * sizeof(shared::Vpl), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+            vk::MemoryUsage::gpu, "vpls"};
+}
+const vk::BufferDesc k_count_desc{16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu, "vpls.count"};
+vk::BufferDesc emitters_desc(size_t emitters) {
+    return {std::max<VkDeviceSize>(emitters, 1) * sizeof(shared::GpuEmitter), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+            vk::MemoryUsage::gpu, "vpl.emitters"};
+}
+
+// The memory `held` keeps when it is at least `desc.size` bytes, else what a new buffer of `desc` takes.
+rt::Result<uint64_t> kept_or_new(vk::Context& ctx, const vk::Buffer& held, const vk::BufferDesc& desc) {
+    if (held && held.size() >= desc.size) return uint64_t(held.memory_bytes());
+    GL_TRY_ASSIGN(const VkDeviceSize bytes, vk::buffer_memory_bytes(ctx, desc));
+    return uint64_t(bytes);
+}
+
+}  // namespace
+
+uint64_t VplStorage::memory_bytes() const {
+    return vpls_.memory_bytes() + count_.memory_bytes() + emitters_.memory_bytes();
+}
+
+rt::Result<uint64_t> VplStorage::memory_bytes_after(vk::Context& ctx, uint32_t capacity, size_t emitters) const {
+    GL_TRY_ASSIGN(const uint64_t v, kept_or_new(ctx, vpls_, vpls_desc(capacity)));
+    GL_TRY_ASSIGN(const uint64_t c, kept_or_new(ctx, count_, k_count_desc));
+    GL_TRY_ASSIGN(const uint64_t e, kept_or_new(ctx, emitters_, emitters_desc(emitters)));
+    return v + c + e;
+}
+
 rt::Status VplStorage::reserve(vk::Context& ctx, uint32_t capacity) {
     const uint32_t want = std::max<uint32_t>(capacity, 1);
     if (vpls_ && capacity_ >= want) return {};
-    GL_TRY_ASSIGN(vpls_, vk::Buffer::create(ctx, {VkDeviceSize(want) * sizeof(shared::Vpl), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                                  vk::MemoryUsage::gpu, "vpls"}));
+    GL_TRY_ASSIGN(vpls_, vk::Buffer::create(ctx, vpls_desc(want)));
     if (!count_) {
-        GL_TRY_ASSIGN(count_, vk::Buffer::create(ctx, {16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
-                                                       "vpls.count"}));
+        GL_TRY_ASSIGN(count_, vk::Buffer::create(ctx, k_count_desc));
     }
     capacity_ = want;
     vpl_state = {};
@@ -22,10 +52,9 @@ rt::Status VplStorage::reserve(vk::Context& ctx, uint32_t capacity) {
 }
 
 rt::Status VplStorage::set_emitters(vk::Context& ctx, const std::vector<shared::GpuEmitter>& emitters) {
-    const VkDeviceSize bytes = std::max<VkDeviceSize>(emitters.size(), 1) * sizeof(shared::GpuEmitter);
-    if (!emitters_ || emitters_.size() < bytes) {
-        GL_TRY_ASSIGN(emitters_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
-                                                          "vpl.emitters"}));
+    const vk::BufferDesc desc = emitters_desc(emitters.size());
+    if (!emitters_ || emitters_.size() < desc.size) {
+        GL_TRY_ASSIGN(emitters_, vk::Buffer::create(ctx, desc));
     }
     return vk::upload(ctx, emitters_, emitters.data(), emitters.size() * sizeof(shared::GpuEmitter));
 }

@@ -2,6 +2,7 @@
 // inputs changed (geometry, emitters or their lights, the VPL settings) and otherwise imported from the frame
 // that made it (DESIGN.md §5).
 #pragma once
+#include <algorithm>
 #include <cstdint>
 
 #include "render/passes/pass_env.h"
@@ -27,6 +28,13 @@ public:
     // Uploads the frame's emitter table (growing its buffer as needed).
     rt::Status set_emitters(vk::Context& ctx, const std::vector<shared::GpuEmitter>& emitters);
     uint32_t capacity() const { return capacity_; }
+    // Device memory its buffers hold; and what they will hold after reserve(capacity) and set_emitters() with
+    // `emitters` entries (asked of the driver, nothing allocated): for the memory budget.
+    uint64_t memory_bytes() const;
+    uint32_t capacity_after(uint32_t capacity) const {   // capacity() after reserve(capacity)
+        return vpls_ && capacity_ >= std::max<uint32_t>(capacity, 1) ? capacity_ : std::max<uint32_t>(capacity, 1);
+    }
+    rt::Result<uint64_t> memory_bytes_after(vk::Context& ctx, uint32_t capacity, size_t emitters) const;
 
     // No paths to trace: the buffer holds zero VPLs made from `in`.
     rt::Status set_empty(vk::Context& ctx, const VplInputs& in);

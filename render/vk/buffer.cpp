@@ -5,12 +5,9 @@
 
 namespace render::vk {
 
-rt::Result<Buffer> Buffer::create(Context& ctx, const BufferDesc& desc) {
-    if (desc.size == 0) return rt::Error{rt::str("buffer '", desc.name, "': size 0")};
-    Buffer b;
-    b.ctx_ = &ctx;
-    b.size_ = desc.size;
-    b.name_ = desc.name;
+namespace {
+
+VkBufferCreateInfo buffer_create_info(const BufferDesc& desc) {
     VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     ci.size = desc.size;
     // Every buffer can be copied to and from (uploads, readback for the tests and the CPU mirror) and has a
@@ -18,6 +15,28 @@ rt::Result<Buffer> Buffer::create(Context& ctx, const BufferDesc& desc) {
     ci.usage = desc.usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
     ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    return ci;
+}
+
+}  // namespace
+
+rt::Result<VkDeviceSize> buffer_memory_bytes(Context& ctx, const BufferDesc& desc) {
+    if (desc.size == 0) return rt::Error{rt::str("buffer '", desc.name, "': size 0")};
+    const VkBufferCreateInfo ci = buffer_create_info(desc);
+    VkDeviceBufferMemoryRequirements q{VK_STRUCTURE_TYPE_DEVICE_BUFFER_MEMORY_REQUIREMENTS};
+    q.pCreateInfo = &ci;
+    VkMemoryRequirements2 req{VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
+    vkGetDeviceBufferMemoryRequirements(ctx.device(), &q, &req);
+    return Allocator::charged_bytes(req.memoryRequirements.size);
+}
+
+rt::Result<Buffer> Buffer::create(Context& ctx, const BufferDesc& desc) {
+    if (desc.size == 0) return rt::Error{rt::str("buffer '", desc.name, "': size 0")};
+    Buffer b;
+    b.ctx_ = &ctx;
+    b.size_ = desc.size;
+    b.name_ = desc.name;
+    const VkBufferCreateInfo ci = buffer_create_info(desc);
     VK_CHECK(vkCreateBuffer(ctx.device(), &ci, nullptr, &b.buffer_));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device(), b.buffer_, &req);

@@ -21,6 +21,10 @@ struct BufferDesc {
     std::string name;
 };
 
+// Device memory a Buffer::create(ctx, desc) would hold, asked of the driver without creating the buffer
+// (vkGetDeviceBufferMemoryRequirements): for memory budgets before allocation.
+rt::Result<VkDeviceSize> buffer_memory_bytes(Context& ctx, const BufferDesc& desc);
+
 class Buffer {
 public:
     Buffer() = default;
@@ -34,6 +38,7 @@ public:
 
     VkBuffer handle() const { return buffer_; }
     VkDeviceSize size() const { return size_; }
+    VkDeviceSize memory_bytes() const { return alloc_.size; }   // device memory it holds (size, aligned)
     void* mapped() const { return alloc_.mapped; }
     VkDeviceAddress address() const { return address_; }
     const std::string& name() const { return name_; }

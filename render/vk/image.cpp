@@ -34,16 +34,9 @@ uint32_t format_texel_bytes(VkFormat f) {
     }
 }
 
-rt::Result<Image> Image::create(Context& ctx, const ImageDesc& desc) {
-    if (desc.width == 0 || desc.height == 0)
-        return rt::Error{rt::str("image '", desc.name, "': size ", desc.width, "x", desc.height)};
-    Image im;
-    im.ctx_ = &ctx;
-    im.format_ = desc.format;
-    im.width_ = desc.width;
-    im.height_ = desc.height;
-    im.name_ = desc.name;
-    im.aspect_ = is_depth_format(desc.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+namespace {
+
+VkImageCreateInfo image_create_info(const ImageDesc& desc) {
     VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     ci.imageType = VK_IMAGE_TYPE_2D;
     ci.format = desc.format;
@@ -55,6 +48,33 @@ rt::Result<Image> Image::create(Context& ctx, const ImageDesc& desc) {
     ci.usage = desc.usage | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    return ci;
+}
+
+}  // namespace
+
+rt::Result<VkDeviceSize> image_memory_bytes(Context& ctx, const ImageDesc& desc) {
+    if (desc.width == 0 || desc.height == 0)
+        return rt::Error{rt::str("image '", desc.name, "': size ", desc.width, "x", desc.height)};
+    const VkImageCreateInfo ci = image_create_info(desc);
+    VkDeviceImageMemoryRequirements q{VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS};
+    q.pCreateInfo = &ci;
+    VkMemoryRequirements2 req{VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
+    vkGetDeviceImageMemoryRequirements(ctx.device(), &q, &req);
+    return Allocator::charged_bytes(req.memoryRequirements.size);
+}
+
+rt::Result<Image> Image::create(Context& ctx, const ImageDesc& desc) {
+    if (desc.width == 0 || desc.height == 0)
+        return rt::Error{rt::str("image '", desc.name, "': size ", desc.width, "x", desc.height)};
+    Image im;
+    im.ctx_ = &ctx;
+    im.format_ = desc.format;
+    im.width_ = desc.width;
+    im.height_ = desc.height;
+    im.name_ = desc.name;
+    im.aspect_ = is_depth_format(desc.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    const VkImageCreateInfo ci = image_create_info(desc);
     VK_CHECK(vkCreateImage(ctx.device(), &ci, nullptr, &im.image_));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device(), im.image_, &req);

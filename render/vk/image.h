@@ -19,6 +19,10 @@ struct ImageDesc {
     std::string name;
 };
 
+// Device memory an Image::create(ctx, desc) would hold, asked of the driver without creating the image
+// (vkGetDeviceImageMemoryRequirements): for memory budgets before allocation.
+rt::Result<VkDeviceSize> image_memory_bytes(Context& ctx, const ImageDesc& desc);
+
 class Image {
 public:
     Image() = default;
@@ -37,6 +41,7 @@ public:
     uint32_t height() const { return height_; }
     VkImageAspectFlags aspect() const { return aspect_; }
     const std::string& name() const { return name_; }
+    VkDeviceSize memory_bytes() const { return alloc_.size; }   // device memory it holds
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
 
 private:

@@ -68,7 +68,7 @@ rt::Result<VkDeviceMemory> Allocator::allocate_memory(VkDeviceSize size, uint32_
 
 rt::Result<Allocation> Allocator::allocate(const VkMemoryRequirements& req, MemoryUsage usage, ResourceKind kind) {
     GL_TRY_ASSIGN(uint32_t type, pick_type(req.memoryTypeBits, usage));
-    const VkDeviceSize size = align_up(req.size, 16);
+    const VkDeviceSize size = charged_bytes(req.size);
     Allocation a;
     a.memory_type = type;
     a.size = size;

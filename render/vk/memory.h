@@ -48,6 +48,8 @@ public:
     rt::Result<Allocation> allocate(const VkMemoryRequirements& req, MemoryUsage usage, ResourceKind kind);
     void free(const Allocation& a);
     MemoryStats stats() const { return stats_; }
+    // What allocate() charges to used_bytes for a resource whose requirements say `size` bytes.
+    static VkDeviceSize charged_bytes(VkDeviceSize size) { return (size + 15) / 16 * 16; }
 
     static constexpr VkDeviceSize k_block_size = 64ull << 20;
 

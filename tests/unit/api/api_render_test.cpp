@@ -85,11 +85,15 @@ std::vector<std::string> pass_names(const render::api::FrameOutputs& f) {
     return n;
 }
 
-// The counters without the CPU/GPU times among them ("lgh.build_ms", ...), which vary run to run.
+// The counters without the CPU/GPU times among them ("lgh.build_ms", ...), which vary run to run, and without
+// the device memory that other users of the context hold (memory.*.resident and the frame's total with them).
 std::map<std::string, double> untimed(const std::map<std::string, double>& counters) {
+    auto ends_with = [](const std::string& k, std::string_view end) {
+        return k.size() >= end.size() && k.compare(k.size() - end.size(), end.size(), end) == 0;
+    };
     std::map<std::string, double> out;
     for (const auto& [k, v] : counters)
-        if (!(k.size() > 3 && k.compare(k.size() - 3, 3, "_ms") == 0)) out.emplace(k, v);
+        if (!ends_with(k, "_ms") && !ends_with(k, ".resident") && k != "memory.frame_mib") out.emplace(k, v);
     return out;
 }
 
