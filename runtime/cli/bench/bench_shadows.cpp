@@ -2,7 +2,8 @@
 // selection, shadow-trace, shadow-denoise) for k = 1 and 4 at about 100K VPLs and 256x256; the whole LGH frame
 // (VPLs and LGH rebuilt) against the GPU's brute-force VPL sum with visibility (gi=ir) on the same VPLs, the sum
 // timed on a 64x64 frame and scaled by the pixels (its cost is linear in pixels x VPLs); and the error of the
-// shadowed LGH (alpha 2, k = 4, denoised) against that sum at about 10K VPLs and 128x128.
+// shadowed LGH (alpha 2, k = 1 and 4, denoised; k = 4 also with shadow.min_level 1) against that sum at about
+// 10K VPLs and 128x128.
 //
 // Pass times from the frame graph (lavapipe: host clock around one submission per pass); medians of --reps frames
 // after a warm-up. Frames that only time the shadow passes import the VPLs and the LGH.
@@ -105,14 +106,24 @@ rt::Status bench_shadows(const cli::BenchArgs& args, cli::BenchReport& report) {
 
     // Error at about 10K VPLs, 128x128 (64x64 with --quick): shadowed LGH vs brute force with visibility.
     const int es = args.quick ? 32 : 128;
-    for (const char* k : {"1", "4"}) {
-        GL_TRY_ASSIGN(const rt::Settings ls, settings(args.settings, {{"gi", "lgh"}, {"lgh.alpha", "2"}, {"shadow.samples", k},
-                                                                      {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
-        GL_TRY_ASSIGN(const rt::Settings rs, settings(args.settings, {{"gi", "ir"}, {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
+    // k = 1 and 4 at the settings given (shadow.min_level 2 by default), and k = 4 with every level from 1 on
+    // taking part in the shadow-sample selection (shadow.min_level 1: the accurate configuration of the figure).
+    GL_TRY_ASSIGN(const rt::Settings rs, settings(args.settings, {{"gi", "ir"}, {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
+    GL_TRY_ASSIGN(render::FrameOutputs r, run.render(es, es, rs, {"indirect"}));
+    struct ErrorCase {
+        const char* k;
+        const char* shadow_min_level;   // nullptr: as given
+        const char* figure;
+    };
+    for (const ErrorCase& c : {ErrorCase{"1", nullptr, "relmse_vs_ir_visibility_10k_k1"},
+                               ErrorCase{"4", nullptr, "relmse_vs_ir_visibility_10k_k4"},
+                               ErrorCase{"4", "1", "relmse_vs_ir_visibility_10k_k4_shadow_min_level1"}}) {
+        GL_TRY_ASSIGN(rt::Settings ls, settings(args.settings, {{"gi", "lgh"}, {"lgh.alpha", "2"}, {"shadow.samples", c.k},
+                                                                {"vpl.count", cli::cornell_vpl_slots(1e4)}}));
+        if (c.shadow_min_level) GL_TRY(ls.set("shadow.min_level", c.shadow_min_level));
         GL_TRY_ASSIGN(render::FrameOutputs l, run.render(es, es, ls, {"indirect"}));
-        GL_TRY_ASSIGN(render::FrameOutputs r, run.render(es, es, rs, {"indirect"}));
         GL_TRY_ASSIGN(const double e, rt::metrics::relmse(l.images.at("indirect"), r.images.at("indirect")));
-        report.figure(std::string("relmse_vs_ir_visibility_10k_k") + k, e);
+        report.figure(c.figure, e);
     }
     report.notes.push_back("cornell; alpha 2; pass times from the frame graph (lavapipe: host clock around one "
                            "submission per pass), medians of --reps frames after a warm-up; the whole frame = every "
