@@ -85,6 +85,46 @@ auto& sums_of(Level& l) {
     else return l.sums;
 }
 
+// Per-level ranges, vertex and light counts and the grid lights, in storage order, from the levels' keys and sums.
+template <class Acc>
+void finish_levels(CpuLgh& out) {
+    shared::LghHeader& h = out.header;
+    const Ops<Acc> ops{h.flux_exp, h.weight_exp};
+    const uint32_t levels = h.levels;
+    out.lights.clear();
+    uint32_t first = 0, light_first = 0;
+    for (uint32_t l = 1; l <= shared::k_lgh_max_levels; ++l) {
+        shared::LghLevel& lv = h.level[l - 1];
+        if (l > levels) {
+            lv.first = lv.count = lv.light_first = lv.light_count = 0;
+            continue;
+        }
+        CpuLghLevel& cl = out.levels[l - 1];
+        cl.level = l;
+        cl.res = lv.res;
+        cl.spacing = lv.spacing;
+        lv.first = first;
+        lv.count = uint32_t(cl.keys.size());
+        lv.light_first = light_first;
+        const std::vector<Acc>& sums = sums_of<Acc>(cl);
+        for (size_t i = 0; i < cl.keys.size(); ++i) {
+            const bool emit = [&] {
+                if constexpr (std::is_same_v<Acc, shared::LghFixed>) return shared::lgh_fixed_emit(sums[i]);
+                else return shared::lgh_sums_emit(sums[i]);
+            }();
+            if (!emit) continue;
+            out.lights.push_back(shared::lgh_make_light(ops.to_sums(sums[i]), l, shared::lgh_unpack_vertex(cl.keys[i]),
+                                                        lv.spacing, h.origin, first + uint32_t(i)));
+        }
+        lv.light_count = uint32_t(out.lights.size()) - light_first;
+        light_first = uint32_t(out.lights.size());
+        first += lv.count;
+    }
+    h.vertices = h.required_vertices = first;
+    h.lights = uint32_t(out.lights.size());
+    h.overflow = 0;
+}
+
 template <class Acc>
 void build_levels(CpuLgh& out, std::span<const shared::Vpl> vpls, const CpuLghOptions& opt) {
     shared::LghHeader& h = out.header;
@@ -242,41 +282,15 @@ void build_levels(CpuLgh& out, std::span<const shared::Vpl> vpls, const CpuLghOp
         });
     }
 
-    // Ranges and grid lights, in storage order.
-    uint32_t first = 0, light_first = 0;
-    for (uint32_t l = 1; l <= shared::k_lgh_max_levels; ++l) {
-        shared::LghLevel& lv = h.level[l - 1];
-        if (l > levels) {
-            lv.first = lv.count = lv.light_first = lv.light_count = 0;
-            continue;
-        }
-        CpuLghLevel& cl = out.levels[l - 1];
-        cl.level = l;
-        cl.res = lv.res;
-        cl.spacing = lv.spacing;
-        lv.first = first;
-        lv.count = uint32_t(cl.keys.size());
-        lv.light_first = light_first;
-        const std::vector<Acc>& sums = sums_of<Acc>(cl);
-        for (size_t i = 0; i < cl.keys.size(); ++i) {
-            const bool emit = [&] {
-                if constexpr (std::is_same_v<Acc, shared::LghFixed>) return shared::lgh_fixed_emit(sums[i]);
-                else return shared::lgh_sums_emit(sums[i]);
-            }();
-            if (!emit) continue;
-            out.lights.push_back(shared::lgh_make_light(ops.to_sums(sums[i]), l, shared::lgh_unpack_vertex(cl.keys[i]),
-                                                        lv.spacing, h.origin, first + uint32_t(i)));
-        }
-        lv.light_count = uint32_t(out.lights.size()) - light_first;
-        light_first = uint32_t(out.lights.size());
-        first += lv.count;
-    }
-    h.vertices = h.required_vertices = first;
-    h.lights = uint32_t(out.lights.size());
-    h.overflow = 0;
+    finish_levels<Acc>(out);
 }
 
 }  // namespace
+
+void finish_lgh_cpu(CpuLgh& out) {
+    if (out.header.fixed_point) finish_levels<shared::LghFixed>(out);
+    else finish_levels<shared::LghSums>(out);
+}
 
 rt::Result<CpuLgh> build_lgh_cpu(std::span<const shared::Vpl> vpls, const CpuLghOptions& options,
                                  const shared::LghHeader* grid) {

@@ -41,4 +41,9 @@ struct CpuLgh {
 rt::Result<CpuLgh> build_lgh_cpu(std::span<const shared::Vpl> vpls, const CpuLghOptions& options,
                                  const shared::LghHeader* grid = nullptr);
 
+// The build's last step, from out.levels' keys and sums (out.header's grid, levels and exponents): the header's
+// per-level ranges and vertex/light counts and the grid lights in instance-buffer order. Also used by the dynamic
+// update (render/cpu/lgh_update.h).
+void finish_lgh_cpu(CpuLgh& out);
+
 }  // namespace render::cpu

@@ -59,6 +59,17 @@ GRID_FN void lgh_fixed_add(GRID_INOUT(LghFixed) a, LghFixed b) {
     a.s4 = a.s4 + b.s4;
 }
 
+// -f: a dynamic update subtracts a removed VPL's quantized contribution exactly (render/cpu/lgh_update.h).
+GRID_FN LghFixed lgh_fixed_negate(LghFixed f) {
+    LghFixed r;
+    r.s0 = -f.s0;
+    r.s1 = -f.s1;
+    r.s2 = -f.s2;
+    r.s3 = -f.s3;
+    r.s4 = -f.s4;
+    return r;
+}
+
 // Arithmetic shifts (floor division by 2^n), per component.
 GRID_FN int64_t lgh_shr(int64_t x, int n) { return x >> n; }
 
