@@ -148,6 +148,8 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
     // Level 1: subtract the removed VPLs' quantized corner contributions, add the added ones'.
     const uint32_t res1 = h.level[0].res;
     std::unordered_set<uint32_t> touched;
+    std::vector<std::vector<uint32_t>> touched_by_level(h.levels);
+    bool layout_changed = false;   // a vertex was added or dropped at some level
     auto apply = [&](const shared::Vpl& v, bool add) -> rt::Status {
         if (!shared::lgh_vpl_valid(v.position, v.flux)) return {};
         const Located l = locate(h, v);
@@ -168,7 +170,7 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
             if (!add) c = shared::lgh_fixed_negate(c);
             const uint32_t vk = shared::lgh_pack_vertex(l.cell + ob);
             auto [it, fresh] = sums_[0].try_emplace(vk, shared::lgh_fixed_zero());
-            (void)fresh;
+            layout_changed |= fresh;
             shared::lgh_fixed_add(it->second, c);
             touched.insert(vk);
         }
@@ -193,9 +195,11 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
             return rt::Error{"lgh update: a vertex whose cells emptied kept non-zero sums: the removed VPLs were not "
                              "the ones added"};
         sums_[0].erase(it);
+        layout_changed = true;
     }
     st.touched.assign(h.levels, 0);
     st.touched[0] = uint32_t(touched.size());
+    touched_by_level[0].assign(touched.begin(), touched.end());
 
     // Upper levels: every coarse vertex V whose support holds a touched fine vertex 2V + k, k in {-1, 0, 1}^3, is
     // gathered again from the level below (stored when one of those fine vertices is).
@@ -227,14 +231,23 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
                         stored = true;
                         shared::lgh_fixed_add(acc, shared::lgh_fixed_restrict(it->second, k));
                     }
-            if (stored) coarse.insert_or_assign(ck, acc);
-            else coarse.erase(ck);
+            if (stored) layout_changed |= coarse.insert_or_assign(ck, acc).second;
+            else layout_changed |= coarse.erase(ck) > 0;
         }
         st.touched[l - 1] = uint32_t(next.size());
+        touched_by_level[l - 1].assign(next.begin(), next.end());
         touched = std::move(next);
     }
 
-    // The arrays in storage order, then the ranges, counts and grid lights as a build ends.
+    h.vpl_count = uint32_t(all.size());
+    h.valid_vpls = valid;
+    h.invalid_vpls = h.vpl_count - valid;
+    h.cells = uint32_t(cell_vpls_.size());
+    // Same vertices as before: the touched sums and their grid lights change in place, unless a light appears or
+    // disappears (a vertex starts or stops emitting), which shifts the instance buffer like a new vertex does.
+    st.layout_kept = !layout_changed && update_touched_in_place(touched_by_level);
+    if (st.layout_kept) return {};
+    // Otherwise the arrays in storage order, then the ranges, counts and grid lights as a build ends.
     for (uint32_t l = 0; l < h.levels; ++l) {
         CpuLghLevel& lv = lgh_.levels[l];
         lv.keys.clear();
@@ -244,12 +257,41 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
         lv.fixed.resize(lv.keys.size());
         for (size_t i = 0; i < lv.keys.size(); ++i) lv.fixed[i] = sums_[l].at(lv.keys[i]);
     }
-    h.vpl_count = uint32_t(all.size());
-    h.valid_vpls = valid;
-    h.invalid_vpls = h.vpl_count - valid;
-    h.cells = uint32_t(cell_vpls_.size());
     finish_lgh_cpu(lgh_);
     return {};
+}
+
+bool CpuLghUpdater::update_touched_in_place(const std::vector<std::vector<uint32_t>>& touched) {
+    const shared::LghHeader& h = lgh_.header;
+    struct Change {
+        uint32_t level, index;   // level - 1 and the vertex's index within it
+    };
+    std::vector<Change> changes;
+    for (uint32_t l = 0; l < h.levels; ++l) {
+        const std::vector<uint32_t>& keys = lgh_.levels[l].keys;
+        for (uint32_t k : touched[l]) {
+            auto it = std::lower_bound(keys.begin(), keys.end(), k);
+            if (it == keys.end() || *it != k) return false;   // not stored before: the layout changed after all
+            const uint32_t i = uint32_t(it - keys.begin());
+            const shared::LghFixed& now = sums_[l].at(k);
+            if (shared::lgh_fixed_emit(now) != shared::lgh_fixed_emit(lgh_.levels[l].fixed[i])) return false;
+            changes.push_back({l, i});
+        }
+    }
+    for (const Change& c : changes) {
+        CpuLghLevel& lv = lgh_.levels[c.level];
+        lv.fixed[c.index] = sums_[c.level].at(lv.keys[c.index]);
+        if (!shared::lgh_fixed_emit(lv.fixed[c.index])) continue;
+        // The level's lights are in storage order: the one of this vertex by its storage index.
+        const shared::LghLevel& hl = h.level[c.level];
+        const uint32_t vertex = hl.first + c.index;
+        auto first = lgh_.lights.begin() + hl.light_first, last = first + hl.light_count;
+        auto it = std::lower_bound(first, last, vertex,
+                                   [](const shared::GridLight& g, uint32_t v) { return g.vertex < v; });
+        *it = shared::lgh_make_light(shared::lgh_dequantize(lv.fixed[c.index], h.flux_exp, h.weight_exp), c.level + 1,
+                                     shared::lgh_unpack_vertex(lv.keys[c.index]), hl.spacing, h.origin, vertex);
+    }
+    return true;
 }
 
 }  // namespace render::cpu

@@ -29,6 +29,7 @@ struct LghUpdateStats {
     std::string reason;                 // why it rebuilt ("" when updated in place)
     uint32_t removed = 0, added = 0;    // valid VPLs subtracted and added
     std::vector<uint32_t> touched;      // per level (index l - 1): vertices gathered again (level 1: updated)
+    bool layout_kept = false;           // no vertex added, dropped or starting/stopping to emit: arrays written in place
 };
 
 class CpuLghUpdater {
@@ -50,6 +51,9 @@ private:
     rt::Status rebuild(std::span<const shared::Vpl> vpls);
     rt::Status apply_in_place(std::span<const shared::Vpl> removed, std::span<const shared::Vpl> added,
                               std::span<const shared::Vpl> all, uint32_t valid, LghUpdateStats& st);
+    // When no vertex was added or dropped: writes the touched vertices' sums (keys of each level, index l - 1) and
+    // their grid lights in place; false (nothing written) when a vertex starts or stops emitting.
+    bool update_touched_in_place(const std::vector<std::vector<uint32_t>>& touched);
     // Why the grid cannot take `added` on top of `valid` VPLs ("" when it can).
     std::string grid_refusal(std::span<const shared::Vpl> added, uint32_t valid) const;
 

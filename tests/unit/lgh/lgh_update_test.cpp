@@ -120,12 +120,13 @@ TEST(LghUpdate, RandomChangesEqualAFreshBuildBitForBit) {
         ASSERT_TRUE(up.ok()) << up.error().message;
         expect_identical(up->lgh(), fresh(vpls, up->lgh()), "initial build");
         std::vector<shared::Vpl> removed, added;
-        uint32_t in_place = 0;
+        uint32_t in_place = 0, layout_kept = 0;
         for (int step = 0; step < 25; ++step) {
             random_change(rng, vpls, removed, added, lo, hi, emitters);
             auto st = up->update(removed, added, vpls);
             ASSERT_TRUE(st.ok()) << st.error().message;
             in_place += st->rebuilt ? 0 : 1;
+            layout_kept += st->layout_kept ? 1 : 0;
             expect_identical(up->lgh(), fresh(vpls, up->lgh()), rt::str("seed ", seed, " step ", step));
             if (!st->rebuilt && (st->removed + st->added) > 0) {
                 EXPECT_GT(st->touched[0], 0u);
@@ -133,6 +134,8 @@ TEST(LghUpdate, RandomChangesEqualAFreshBuildBitForBit) {
             }
         }
         EXPECT_EQ(in_place, 25u) << "small changes inside the margin never rebuild";
+        EXPECT_GT(layout_kept, 0u) << "dimming keeps every vertex: the arrays are written in place";
+        EXPECT_LT(layout_kept, 25u) << "moves add and drop vertices";
     }
 }
 
