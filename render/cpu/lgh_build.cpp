@@ -1,4 +1,5 @@
 #include "render/cpu/lgh_build.h"
+#include "render/cpu/lgh_gather.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -263,20 +264,11 @@ void build_levels(CpuLgh& out, std::span<const shared::Vpl> vpls, const CpuLghOp
         csums.assign(cl.keys.size(), ops.zero());
         tbb::parallel_for(tbb::blocked_range<size_t>(0, cl.keys.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
             for (size_t i = r.begin(); i < r.end(); ++i) {
-                const ivec3 v2 = 2 * ivec3(shared::lgh_unpack_vertex(cl.keys[i]));
                 Acc acc = ops.zero();
-                for (int kz = -1; kz <= 1; ++kz)
-                    for (int ky = -1; ky <= 1; ++ky)
-                        for (int kx = -1; kx <= 1; ++kx) {
-                            const ivec3 k(kx, ky, kz);
-                            const ivec3 u = v2 + k;
-                            if (u.x < 0 || u.y < 0 || u.z < 0 || u.x >= int(fres) || u.y >= int(fres) || u.z >= int(fres))
-                                continue;
-                            const uint64_t key = linear(uvec3(u), fres);
-                            auto it = std::lower_bound(fine_lin.begin(), fine_lin.end(), key);
-                            if (it == fine_lin.end() || *it != key) continue;
-                            ops.add(acc, ops.restrict(fsums[size_t(it - fine_lin.begin())], k));
-                        }
+                gather_coarse(shared::lgh_unpack_vertex(cl.keys[i]), fres, [&](uvec3 u) -> const Acc* {
+                    auto it = std::lower_bound(fine_lin.begin(), fine_lin.end(), linear(u, fres));
+                    return it == fine_lin.end() || *it != linear(u, fres) ? nullptr : &fsums[size_t(it - fine_lin.begin())];
+                }, acc);
                 csums[i] = acc;
             }
         });

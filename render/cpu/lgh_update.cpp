@@ -1,4 +1,5 @@
 #include "render/cpu/lgh_update.h"
+#include "render/cpu/lgh_gather.h"
 
 #include <algorithm>
 #include <unordered_set>
@@ -216,21 +217,11 @@ rt::Status CpuLghUpdater::apply_in_place(std::span<const shared::Vpl> removed, s
                         if (x < cres && y < cres && z < cres) next.insert(shared::lgh_pack_vertex(uvec3(x, y, z)));
         }
         for (uint32_t ck : next) {
-            const ivec3 v2 = 2 * ivec3(shared::lgh_unpack_vertex(ck));
             shared::LghFixed acc = shared::lgh_fixed_zero();
-            bool stored = false;
-            for (int kz = -1; kz <= 1; ++kz)
-                for (int ky = -1; ky <= 1; ++ky)
-                    for (int kx = -1; kx <= 1; ++kx) {
-                        const ivec3 k(kx, ky, kz);
-                        const ivec3 fu = v2 + k;
-                        if (fu.x < 0 || fu.y < 0 || fu.z < 0 || fu.x >= int(fres) || fu.y >= int(fres) || fu.z >= int(fres))
-                            continue;
-                        auto it = fine.find(shared::lgh_pack_vertex(uvec3(fu)));
-                        if (it == fine.end()) continue;
-                        stored = true;
-                        shared::lgh_fixed_add(acc, shared::lgh_fixed_restrict(it->second, k));
-                    }
+            const bool stored = gather_coarse(shared::lgh_unpack_vertex(ck), fres, [&](uvec3 u) -> const shared::LghFixed* {
+                auto it = fine.find(shared::lgh_pack_vertex(u));
+                return it == fine.end() ? nullptr : &it->second;
+            }, acc);
             if (stored) layout_changed |= coarse.insert_or_assign(ck, acc).second;
             else layout_changed |= coarse.erase(ck) > 0;
         }
