@@ -11,6 +11,21 @@ namespace {
 using test::GpuTest;
 using namespace render::vk;
 
+// A plausibility bound (the timestamps are nanoseconds, not ticks): the 8 dispatches take ≈1 s on lavapipe here,
+// but 13-18 s in an ASan build on the same (loaded) machine, measured 2026-12-14: lavapipe is not instrumented,
+// but it runs on ASan's runtime (its allocator ignores the mallopt tuning, see PLATFORM.md).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double max_work_ns = 100e9;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double max_work_ns = 100e9;
+#else
+constexpr double max_work_ns = 10e9;
+#endif
+#else
+constexpr double max_work_ns = 10e9;
+#endif
+
 TEST_F(GpuTest, TimestampsAreMonotonicAndMeasureWork) {
     auto ts = TimestampQueries::create(ctx(), 8);
     ASSERT_TRUE(ts.ok()) << ts.error().message;
@@ -46,7 +61,7 @@ TEST_F(GpuTest, TimestampsAreMonotonicAndMeasureWork) {
     const double work = (*ns)[t1] - (*ns)[t0], empty = (*ns)[t2] - (*ns)[t1];
     EXPECT_GT(work, 0.0);
     EXPECT_GE(empty, 0.0);
-    EXPECT_LT(work, 10e9) << "8 dispatches of 1M threads took over 10 s";
+    EXPECT_LT(work, max_work_ns) << "8 dispatches of 1M threads took over " << max_work_ns * 1e-9 << " s";
     EXPECT_GT(work, empty) << "real work should take longer than no work";
 }
 
