@@ -98,6 +98,7 @@ struct GpuRenderer::Impl {
     passes::HeightfieldCache terrain;   // height-field GI state across frames (issue H1)
     passes::TemporalHistory temporal;   // the temporal filter's history (issue L6)
     passes::ManyLightStorage many_lights;   // many direct lights through their own LGH (issue 18)
+    TransientSizes transient_sizes;         // the memory budget's sizes of transient slots (render/memory_budget.h)
 
     explicit Impl(vk::Context& c) : ctx(c), pipelines(c), backend(c), scene(c) {}
 
@@ -450,20 +451,19 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     // ... then before the graph allocates its transients: everything resident now plus this plan's transients.
     MemoryEstimate need = m.held_storage();
     need.add("resident", m.other_resident());
-    GL_TRY_ASSIGN(const std::vector<MemoryItem> transients, plan_transients(m.ctx, g.plan()));
-    uint64_t transient_bytes = 0;
-    for (const MemoryItem& it : transients) {
-        need.add(it.resource, it.bytes);
-        transient_bytes += it.bytes;
+    GL_TRY_ASSIGN(const uint64_t transient_bytes, m.transient_sizes.total(m.ctx, g.plan()));
+    if (need.total() + transient_bytes > budget) {   // the slots one by one, for the message
+        GL_TRY_ASSIGN(const std::vector<MemoryItem> slots, m.transient_sizes.items(m.ctx, g.plan()));
+        for (const MemoryItem& it : slots) need.add(it.resource, it.bytes);
+        GL_TRY(check_memory_budget(need, budget, snap.settings, "the frame"));   // fails: over by the sum above
     }
-    GL_TRY(check_memory_budget(need, budget, snap.settings, "the frame"));
     GL_TRY_ASSIGN(graph::ExecuteResult ex, m.backend.execute(g));
     m.temporal.end_frame(g, f.temporal, f.temporal_indirect);
 
     FrameOutputs out;
     constexpr double k_mib = 1024.0 * 1024.0;
     out.counters["memory.budget_mib"] = double(budget) / k_mib;
-    out.counters["memory.frame_mib"] = double(need.total()) / k_mib;
+    out.counters["memory.frame_mib"] = double(need.total() + transient_bytes) / k_mib;
     for (const MemoryItem& it : planned.items()) out.counters["memory.planned." + it.resource] = double(it.bytes);
     for (const char* storage : {"vpls", "lgh", "many_lights", "temporal_history", "resident"})
         out.counters[rt::str("memory.frame.", storage)] = double(need.bytes(storage));

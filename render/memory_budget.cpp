@@ -67,19 +67,36 @@ rt::Status check_memory_budget(const MemoryEstimate& estimate, uint64_t budget, 
                              "; the frame was not started (lower vpl.count or the image size, or raise gpu.memory_budget)")};
 }
 
-rt::Result<std::vector<MemoryItem>> plan_transients(vk::Context& ctx, const graph::Plan& plan) {
+rt::Result<uint64_t> TransientSizes::slot_bytes(vk::Context& ctx, const graph::PhysicalSlot& slot) {
+    const graph::ResourceKey& k = slot.key;
+    const auto key = std::make_tuple(int(k.kind), uint64_t(k.size), int(k.format), k.width, k.height, k.usage);
+    if (auto it = bytes_.find(key); it != bytes_.end()) return it->second;
+    VkDeviceSize bytes = 0;
+    if (k.kind == graph::ResourceKind::buffer) {
+        GL_TRY_ASSIGN(bytes, vk::buffer_memory_bytes(ctx, {k.size, k.usage, vk::MemoryUsage::gpu, "transient"}));
+    } else {
+        GL_TRY_ASSIGN(bytes, vk::image_memory_bytes(ctx, {k.format, k.width, k.height, k.usage, "transient"}));
+    }
+    bytes_.emplace(key, uint64_t(bytes));
+    return uint64_t(bytes);
+}
+
+rt::Result<uint64_t> TransientSizes::total(vk::Context& ctx, const graph::Plan& plan) {
+    uint64_t total = 0;
+    for (const graph::PhysicalSlot& slot : plan.slots) {
+        GL_TRY_ASSIGN(const uint64_t b, slot_bytes(ctx, slot));
+        total += b;
+    }
+    return total;
+}
+
+rt::Result<std::vector<MemoryItem>> TransientSizes::items(vk::Context& ctx, const graph::Plan& plan) {
     std::vector<MemoryItem> items;
     for (const graph::PhysicalSlot& slot : plan.slots) {
-        const graph::ResourceKey& k = slot.key;
-        const std::string name = (slot.resources.empty() ? std::string("slot") : plan.resources[slot.resources[0]].name) +
-                                 " (transient)";
-        VkDeviceSize bytes = 0;
-        if (k.kind == graph::ResourceKind::buffer) {
-            GL_TRY_ASSIGN(bytes, vk::buffer_memory_bytes(ctx, {k.size, k.usage, vk::MemoryUsage::gpu, name}));
-        } else {
-            GL_TRY_ASSIGN(bytes, vk::image_memory_bytes(ctx, {k.format, k.width, k.height, k.usage, name}));
-        }
-        items.push_back({name, bytes});
+        GL_TRY_ASSIGN(const uint64_t b, slot_bytes(ctx, slot));
+        items.push_back({(slot.resources.empty() ? std::string("slot") : plan.resources[slot.resources[0]].name) +
+                             " (transient)",
+                         b});
     }
     return items;
 }

@@ -13,7 +13,9 @@
 // allocator's 64 MiB blocks round the device allocations up beyond that (render/vk/memory.h).
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
+#include <tuple>
 #include <string_view>
 #include <vector>
 
@@ -25,6 +27,7 @@ class Settings;
 
 namespace render::graph {
 struct Plan;
+struct PhysicalSlot;
 }
 namespace render::vk {
 class Context;
@@ -56,9 +59,18 @@ uint64_t memory_budget_bytes(const rt::Settings& settings, uint64_t heap_bytes);
 rt::Status check_memory_budget(const MemoryEstimate& estimate, uint64_t budget, const rt::Settings& settings,
                                std::string_view stage);
 
-// Device memory the transient images and buffers of `plan` take, one item per physical slot named after the
-// first resource that uses it ("gbuffer.position (transient)"); sizes from the driver's memory requirements,
-// nothing allocated.
-rt::Result<std::vector<MemoryItem>> plan_transients(vk::Context& ctx, const graph::Plan& plan);
+// Device memory the transient images and buffers of a plan take (one object per physical slot), from the driver's
+// memory requirements, nothing allocated. The driver is asked once per distinct resource description: a frame
+// like the last one asks nothing and allocates nothing on the host.
+class TransientSizes {
+public:
+    rt::Result<uint64_t> total(vk::Context& ctx, const graph::Plan& plan);
+    // One item per slot, named after the first resource that uses it ("gbuffer.position (transient)").
+    rt::Result<std::vector<MemoryItem>> items(vk::Context& ctx, const graph::Plan& plan);
+
+private:
+    rt::Result<uint64_t> slot_bytes(vk::Context& ctx, const graph::PhysicalSlot& slot);
+    std::map<std::tuple<int, uint64_t, int, uint32_t, uint32_t, uint32_t>, uint64_t> bytes_;
+};
 
 }  // namespace render
