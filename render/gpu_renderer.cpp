@@ -1,4 +1,5 @@
 #include "render/gpu_renderer.h"
+#include "render/stage_buffer.h"
 #include "render/nonfinite_scan.h"
 
 #include <algorithm>
@@ -527,16 +528,8 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         // Read before fit(): a refit reallocates the storage and its contents are gone.
         if (request.want("lgh") && !hdr.overflow) {
             GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, m.lgh_storage.read_lights(m.ctx, hdr));
-            StageBuffer lb;
-            lb.count = lights.size();
-            lb.bytes.resize(lights.size() * sizeof(shared::GridLight));
-            if (!lights.empty()) std::memcpy(lb.bytes.data(), lights.data(), lb.bytes.size());
-            out.buffers["lgh.lights"] = std::move(lb);
-            StageBuffer hb;
-            hb.count = 1;
-            hb.bytes.resize(sizeof(hdr));
-            std::memcpy(hb.bytes.data(), &hdr, sizeof(hdr));
-            out.buffers["lgh.header"] = std::move(hb);
+            out.buffers["lgh.lights"] = stage_buffer_of(lights);
+            out.buffers["lgh.header"] = stage_buffer_of_value(hdr);
         }
         if (f.lgh->rebuilt) {
             m.lgh_params = f.lgh_params;

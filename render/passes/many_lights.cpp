@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "render/stage_buffer.h"
 #include "render/vk/context.h"
 
 namespace render::passes {
@@ -148,16 +149,8 @@ rt::Result<bool> end_many_lights(vk::Context& ctx, const graph::FrameGraph& g, M
     out.counters["many.grid_lights"] = hdr.lights;
     if (want_lgh && !hdr.overflow) {
         GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, storage.lgh.read_lights(ctx, hdr));
-        StageBuffer lb;
-        lb.count = lights.size();
-        lb.bytes.resize(lights.size() * sizeof(shared::GridLight));
-        if (!lights.empty()) std::memcpy(lb.bytes.data(), lights.data(), lb.bytes.size());
-        out.buffers["many.lgh.lights"] = std::move(lb);
-        StageBuffer hb;
-        hb.count = 1;
-        hb.bytes.resize(sizeof(hdr));
-        std::memcpy(hb.bytes.data(), &hdr, sizeof(hdr));
-        out.buffers["many.lgh.header"] = std::move(hb);
+        out.buffers["many.lgh.lights"] = stage_buffer_of(lights);
+        out.buffers["many.lgh.header"] = stage_buffer_of_value(hdr);
     }
     if (!f.lgh.rebuilt) {
         out.imported.push_back("many.lgh");

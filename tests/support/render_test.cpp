@@ -6,6 +6,15 @@
 
 namespace test {
 
+render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::string& prefix) {
+    render::cpu::GBufferImages gb;
+    gb.position = o.images.at(prefix + "position");
+    gb.normal = o.images.at(prefix + "normal");
+    gb.albedo = o.images.at(prefix + "albedo");
+    gb.motion = o.images.at(prefix + "motion");
+    return gb;
+}
+
 GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int width, int height,
                           const rt::Settings& settings, std::vector<std::string> exports) {
     RenderSetup setup;

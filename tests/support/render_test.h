@@ -42,6 +42,10 @@ struct GpuFrame {
 GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int width, int height,
                           const rt::Settings& settings, std::vector<std::string> exports = {});
 
+// The G-buffer stage outputs of a GPU frame ("<prefix>position", normal, albedo, motion) as the mirror's input;
+// prefix "interleave.gbuffer." for the de-interleaved one.
+render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::string& prefix = "gbuffer.");
+
 // 1 where the pixel and its 8 neighbours show the same instance in both id images (r = instance + 1), else 0.
 std::vector<uint8_t> interior_mask(const rt::Image& ids_a, const rt::Image& ids_b);
 // Pixels that show geometry (r > 0) in an id image.

@@ -44,14 +44,7 @@ Frame render_gpu(render::vk::Context& ctx, int w, int h, const rt::Settings& s, 
     return test::render_gpu_frame(ctx, *scene, w, h, s, std::move(exports));
 }
 
-render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::string& prefix) {
-    render::cpu::GBufferImages gb;
-    gb.position = o.images.at(prefix + "position");
-    gb.normal = o.images.at(prefix + "normal");
-    gb.albedo = o.images.at(prefix + "albedo");
-    gb.motion = o.images.at(prefix + "motion");
-    return gb;
-}
+using test::gbuffer_of;
 
 double max_abs_diff(const rt::Image& a, const rt::Image& b) {
     EXPECT_EQ(a.width, b.width);

@@ -56,14 +56,7 @@ rt::Settings many_settings(bool shadows) {
     return s;
 }
 
-render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o) {
-    render::cpu::GBufferImages gb;
-    gb.position = o.images.at("gbuffer.position");
-    gb.normal = o.images.at("gbuffer.normal");
-    gb.albedo = o.images.at("gbuffer.albedo");
-    gb.motion = o.images.at("gbuffer.motion");
-    return gb;
-}
+using test::gbuffer_of;
 
 // Every stage of the many-light path against the mirror fed the GPU's previous stage, then end to end.
 TEST_F(GpuTest, ManyLightStagesMatchTheMirror) {

@@ -47,14 +47,7 @@ rt::Scene builtin(const char* name) {
     return std::move(*scene);
 }
 
-render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o) {
-    render::cpu::GBufferImages gb;
-    gb.position = o.images.at("gbuffer.position");
-    gb.normal = o.images.at("gbuffer.normal");
-    gb.albedo = o.images.at("gbuffer.albedo");
-    gb.motion = o.images.at("gbuffer.motion");
-    return gb;
-}
+using test::gbuffer_of;
 
 const std::vector<std::string> k_stage_exports = {
     "lgh", "gbuffer.ids", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo", "gbuffer.motion",
