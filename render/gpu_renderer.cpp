@@ -240,8 +240,10 @@ struct GpuRenderer::Impl {
         // frame has many-light members; the direct pass leaves them out.
         const lgh::ManyLights many = lgh::many_light_members(snap);
         if (!many.empty()) {
-            GL_TRY_ASSIGN(passes::ManyLightFrame mf, passes::add_many_lights(g, env, gb, many_lights, many, f.counters));
+            GL_TRY_ASSIGN(passes::ManyLightFrame mf, passes::add_many_lights(g, env, gb, many_lights, many, f.counters,
+                                                                                  count_overdraw));
             f.images["many.unshadowed"] = mf.splat.indirect;
+            if (mf.splat.overdraw.valid()) f.images["many.lgh.overdraw"] = mf.splat.overdraw;
             if (mf.shadow) {
                 f.images["many.shadow.s"] = mf.shadow->s;
                 f.images["many.shadow.u"] = mf.shadow->u;
@@ -419,11 +421,12 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     graph::FrameGraph g(static_cast<uint32_t>(snap.width), static_cast<uint32_t>(snap.height));
     m.count_overdraw = request.stats;
     GL_TRY_ASSIGN(GpuRenderer::Impl::Frame f, m.build(g, snap));
-    const bool overdraw = f.images.count("lgh.overdraw") > 0;
-    if (overdraw) {
-        g.export_resource(f.images.at("lgh.overdraw"));
-        g.export_resource(f.images.at("gbuffer.position"));
-    }
+    // Fragment counts of the splats that counted them (FrameRequest::stats): the VPLs' and the many lights'.
+    std::vector<std::string> overdraw;
+    for (const char* name : {"lgh.overdraw", "many.lgh.overdraw"})
+        if (f.images.count(name)) overdraw.push_back(name);
+    for (const std::string& name : overdraw) g.export_resource(f.images.at(name));
+    if (!overdraw.empty()) g.export_resource(f.images.at("gbuffer.position"));
     // debug.nonfinite: every stage output is kept and scanned after the frame.
     const bool scan = snap.settings.boolean("debug.nonfinite");
     if (scan)
@@ -554,16 +557,19 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             m.temporal.invalidate();
         }
     }
-    if (overdraw) {
-        GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at("lgh.overdraw")));
+    if (!overdraw.empty()) {
         GL_TRY_ASSIGN(const rt::Image position, fetch(f.images.at("gbuffer.position")));
-        const passes::OverdrawStats st = passes::overdraw_stats(counts, position);
-        out.counters["lgh.overdraw.mean"] = st.mean_blended;
-        out.counters["lgh.overdraw.p95"] = st.p95_blended;
-        out.counters["lgh.overdraw.max"] = st.max_blended;
-        out.counters["lgh.rasterised.mean"] = st.mean_rasterised;
-        out.counters["lgh.rasterised.p95"] = st.p95_rasterised;
-        out.counters["lgh.rasterised.max"] = st.max_rasterised;
+        for (const std::string& name : overdraw) {
+            GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at(name)));
+            const passes::OverdrawStats st = passes::overdraw_stats(counts, position);
+            const std::string p = name.substr(0, name.size() - std::string("overdraw").size());   // "lgh.", "many.lgh."
+            out.counters[p + "overdraw.mean"] = st.mean_blended;
+            out.counters[p + "overdraw.p95"] = st.p95_blended;
+            out.counters[p + "overdraw.max"] = st.max_blended;
+            out.counters[p + "rasterised.mean"] = st.mean_rasterised;
+            out.counters[p + "rasterised.p95"] = st.p95_rasterised;
+            out.counters[p + "rasterised.max"] = st.max_rasterised;
+        }
     }
     GpuCounters c{};
     GL_TRY(vk::download(m.ctx, m.counters, &c, sizeof(c)));

@@ -101,6 +101,7 @@ LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
     h.keys = handles_[3];
     h.sums = handles_[4];
     h.lights = handles_[5];
+    h.light_capacity = capacity_.vertices;
     return h;
 }
 

@@ -30,7 +30,8 @@ namespace render::lgh {
 // The LGH's resources as graph handles (the versions the last pass of a build wrote, or the imports).
 struct LghHandles {
     graph::BufferHandle header, lights, sums, keys, bits, ranks;
-    bool rebuilt = false;   // built this frame (false: imported as last frame left it)
+    uint32_t light_capacity = 0;   // grid lights `lights` holds room for (the storage's vertex capacity)
+    bool rebuilt = false;          // built this frame (false: imported as last frame left it)
 };
 
 // Bytes an LghStorage of this capacity allocates (what LghStorage::bytes() reports after reserve()), without

@@ -42,7 +42,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     const uint32_t samples = options.shadow_samples;
     const uint32_t sum_targets = (samples + 3) / 4;
     const VkFormat f32x4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-    const bool far_cull = options.far_cull && !options.count;
+    const bool far_cull = options.far_cull;
     // far_pass: 0 one draw of every light, 1 / 2 the near and far draws of far culling (splat.vert).
     auto graphics = [&](bool raw_vpls, uint32_t far_pass = 0) -> rt::Result<const vk::Pipeline*> {
         vk::GraphicsPipelineDesc d;
@@ -57,7 +57,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         d.color_targets = {{f32x4, vk::BlendMode::additive}};
         if (options.count) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
         for (uint32_t t = 0; t < sum_targets; ++t) d.color_targets.push_back({f32x4, vk::BlendMode::additive});
-        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;   // 6 vertices per light (splat/args.comp)
         // Read-only G-buffer depth: a quad at its sphere's near depth passes where the receiver is not in front.
         d.depth_format = VK_FORMAT_D32_SFLOAT;
         d.depth_test = true;
@@ -80,12 +80,23 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     if (options.min_level == 0) {
         GL_TRY_ASSIGN(vpl_pipe, graphics(true));
     }
+    auto quads_pipeline = [&](bool raw_vpls) {
+        vk::ComputePipelineDesc d{"splat/quads.comp"};
+        d.spec.set(0, raw_vpls ? 1u : 0u);
+        return env.pipelines.compute(raw_vpls ? "splat/quads.comp:vpls" : "splat/quads.comp", d);
+    };
+    GL_TRY_ASSIGN(const vk::Pipeline* quad_pipe, quads_pipeline(false));
+    const vk::Pipeline* vpl_quad_pipe = nullptr;
+    if (options.min_level == 0) {
+        GL_TRY_ASSIGN(vpl_quad_pipe, quads_pipeline(true));
+    }
 
     // Draw arguments from the header and the VPL count, on the GPU.
     struct ArgsData {
         BufferHandle header, count, args;
     };
     const uint32_t vpl_capacity = vpls.capacity;
+    const uint32_t light_capacity = lgh.light_capacity;
     // The splat's images: the screen, or the de-interleaved image (n ceil(W/n) x n ceil(H/n)) when interleaving.
     const shared::InterleaveLayout il = interleave_layout(options, g.output_width(), g.output_height());
     const bool tiled = il.n > 1;
@@ -98,16 +109,65 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.count = b.read(vpls.count, Access::storage_read_compute);
             d.args = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.args"), {32}), Access::storage_write_compute);
         },
-        [args_pipe, min_level = options.min_level, vpl_capacity](graph::PassContext& pc, const ArgsData& d) {
+        [args_pipe, min_level = options.min_level, vpl_capacity, light_capacity](graph::PassContext& pc,
+                                                                                 const ArgsData& d) {
             vk::Cmd& cmd = pc.cmd();
             cmd.bind(*args_pipe);
             cmd.bindings(vk::Bindings()
                              .buffer(0, pc.buffer(d.header))
                              .buffer(1, pc.buffer(d.count))
                              .buffer(2, pc.buffer(d.args)));
-            struct { uint32_t min_level, vpl_capacity; } push{min_level, vpl_capacity};
+            struct { uint32_t min_level, vpl_capacity, light_capacity; } push{min_level, vpl_capacity, light_capacity};
             cmd.push(push);
             cmd.dispatch(1);
+        });
+
+    // Every light's screen quad, once per light (shaders/splat/quads.comp), for the vertex shader to pick corners from.
+    struct QuadData {
+        BufferHandle frame, header, lights, vpls, count, quads, vpl_quads;
+    };
+    const SceneHandles sh = env.h;
+    const bool raw = options.min_level == 0;
+    const QuadData& q = g.add_pass<QuadData>(
+        prefixed_pass(options, "lgh-splat-quads"),
+        [&](graph::Builder& b, QuadData& d) {
+            d.frame = b.read(sh.frame, Access::storage_read_compute);
+            d.header = b.read(lgh.header, Access::storage_read_compute);
+            d.lights = b.read(lgh.lights, Access::storage_read_compute);
+            d.vpls = b.read(vpls.vpls, Access::storage_read_compute);
+            d.count = b.read(vpls.count, Access::storage_read_compute);
+            const VkDeviceSize quad = sizeof(shared::SplatQuad);
+            d.quads = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.quads"),
+                                              {quad * std::max(light_capacity, 1u)}),
+                              Access::storage_write_compute);
+            if (raw)
+                d.vpl_quads = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.vpl_quads"),
+                                                      {quad * std::max(vpl_capacity, 1u)}),
+                                      Access::storage_write_compute);
+        },
+        [quad_pipe, vpl_quad_pipe, options, il, light_capacity, vpl_capacity](graph::PassContext& pc,
+                                                                              const QuadData& d) {
+            vk::Cmd& cmd = pc.cmd();
+            struct {
+                float alpha, eps2;
+                uint32_t min_level, capacity, interleave, width, height, tile_w, tile_h;
+            } push{options.alpha, options.eps * options.eps, options.min_level, 0, il.n, il.width, il.height,
+                   il.tile_w, il.tile_h};
+            auto run = [&](const vk::Pipeline& p, BufferHandle out, uint32_t capacity) {
+                cmd.bind(p);
+                cmd.bindings(vk::Bindings()
+                                 .buffer(0, pc.buffer(d.frame))
+                                 .buffer(1, pc.buffer(d.header))
+                                 .buffer(2, pc.buffer(d.lights))
+                                 .buffer(3, pc.buffer(d.vpls))
+                                 .buffer(4, pc.buffer(d.count))
+                                 .buffer(5, pc.buffer(out)));
+                push.capacity = capacity;
+                cmd.push(push);
+                cmd.dispatch_linear(capacity);
+            };
+            run(*quad_pipe, d.quads, light_capacity);
+            if (vpl_quad_pipe) run(*vpl_quad_pipe, d.vpl_quads, vpl_capacity);
         });
 
     // The race's slots start at ~0 (no candidate).
@@ -129,9 +189,8 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     struct SplatData {
         ImageHandle position, normal, albedo, depth, out, overdraw;
         ImageHandle sums[4];
-        BufferHandle frame, header, lights, vpls, args, slots;
+        BufferHandle header, lights, vpls, args, slots, quads, vpl_quads;
     };
-    const SceneHandles sh = env.h;
     const bool count = options.count;
     const SplatData& s = g.add_pass<SplatData>(
         prefixed_pass(options, "lgh-splat"),
@@ -147,12 +206,11 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             for (uint32_t t = 0; t < sum_targets; ++t)
                 d.sums[t] = b.write(b.create_image(prefixed_resource(options, rt::str("shadow.sums.", t)), {f32x4, fb_size}), Access::color_blend);
             if (samples > 0) d.slots = b.write(slots, Access::storage_read_write_fragment);
-            d.frame = b.read(sh.frame, Access::storage_read_vertex);
             d.header = b.read(lgh.header, Access::storage_read_vertex);
-            d.lights = b.read(lgh.lights, Access::storage_read_vertex);
-            d.lights = b.read(d.lights, Access::storage_read_fragment);
-            d.vpls = b.read(vpls.vpls, Access::storage_read_vertex);
-            d.vpls = b.read(d.vpls, Access::storage_read_fragment);
+            d.lights = b.read(lgh.lights, Access::storage_read_fragment);
+            d.vpls = b.read(vpls.vpls, Access::storage_read_fragment);
+            d.quads = b.read(q.quads, Access::storage_read_vertex);
+            if (raw) d.vpl_quads = b.read(q.vpl_quads, Access::storage_read_vertex);
             d.args = b.read(a.args, Access::indirect);
         },
         [light_pipe, far_pipe, vpl_pipe, count, options, sum_targets, fb_w, fb_h](graph::PassContext& pc,
@@ -175,25 +233,25 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             ri.pDepthAttachment = &depth;
             cmd.begin_rendering(ri);
             const SplatPush push = splat_push(options, screen.width, screen.height);
-            auto draw = [&](const vk::Pipeline& p, VkDeviceSize offset) {
+            auto draw = [&](const vk::Pipeline& p, VkDeviceSize offset, BufferHandle quads) {
                 cmd.bind(p);
                 cmd.set_viewport_scissor(0, 0, ext.width, ext.height);
                 vk::Bindings bd;
-                bd.buffer(0, pc.buffer(d.frame))
-                    .buffer(1, pc.buffer(d.header))
+                bd.buffer(1, pc.buffer(d.header))
                     .buffer(2, pc.buffer(d.lights))
                     .buffer(3, pc.buffer(d.vpls))
                     .storage_image(4, pc.view(d.position))
                     .storage_image(5, pc.view(d.normal))
-                    .storage_image(6, pc.view(d.albedo));
+                    .storage_image(6, pc.view(d.albedo))
+                    .buffer(8, pc.buffer(quads));
                 if (sum_targets > 0) bd.buffer(7, pc.buffer(d.slots));
                 cmd.bindings(bd);
                 cmd.push(push);
                 cmd.draw_indirect(pc.buffer(d.args), offset);
             };
-            draw(*light_pipe, 0);
-            if (far_pipe) draw(*far_pipe, 0);
-            if (vpl_pipe) draw(*vpl_pipe, 16);
+            draw(*light_pipe, 0, d.quads);
+            if (far_pipe) draw(*far_pipe, 0, d.quads);
+            if (vpl_pipe) draw(*vpl_pipe, 16, d.vpl_quads);
             cmd.end_rendering();
         });
     SplatOutputs out;

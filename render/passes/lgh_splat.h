@@ -1,7 +1,7 @@
 // The LGH splat (`lgh-splat`, DESIGN.md §7): every grid light drawn as a camera-facing quad bounding its support
 // sphere (the top level and lights around the eye as full-screen quads), each fragment adding the light's
 // blended, unshadowed contribution at the pixel's G-buffer receiver into an additive RGBA32F target. The draw
-// counts come from the LGH header on the GPU (one indirect draw; a second one for the raw VPLs when
+// counts come from the LGH header on the GPU (one indirect, non-instanced draw; a second one for the raw VPLs when
 // lgh.min_level = 0).
 #pragma once
 #include <string>
@@ -39,7 +39,7 @@ struct SplatOptions {
     // Draw the bounded lights in a second draw at their sphere's far depth with a "greater or equal" depth test
     // instead of at the near depth with "less or equal": receivers behind the support cost nothing (lights in free
     // space, supports that hold the eye). The same image (only B = 0 fragments are skipped), fewer rasterised
-    // fragments. Not with `count`.
+    // fragments (with `count`, the rasterised count is that of the two draws).
     bool far_cull = false;
 };
 

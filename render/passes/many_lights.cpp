@@ -91,7 +91,7 @@ SplatOptions many_light_splat_options(const FrameSnapshot& snap) {
 
 rt::Result<ManyLightFrame> add_many_lights(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
                                            ManyLightStorage& storage, const lgh::ManyLights& members,
-                                           BufferHandle& counters) {
+                                           BufferHandle& counters, bool count_overdraw) {
     if (members.empty()) return rt::Error{"many-lights: the frame has no many-light members"};
     ManyLightFrame f;
     f.members = static_cast<uint32_t>(members.members.size());
@@ -127,7 +127,8 @@ rt::Result<ManyLightFrame> add_many_lights(graph::FrameGraph& g, PassEnv& env, c
         GL_TRY_ASSIGN(f.lgh, lgh::add_lgh_build(g, env, in, ls, f.params));
     }
 
-    const SplatOptions so = many_light_splat_options(env.snap);
+    SplatOptions so = many_light_splat_options(env.snap);
+    so.count = count_overdraw;
     GL_TRY_ASSIGN(f.splat, add_lgh_splat(g, env, gb, f.lgh, f.vpls, so));
     f.direct = f.splat.indirect;
     if (so.shadow_samples > 0) {

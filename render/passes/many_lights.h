@@ -58,9 +58,11 @@ struct ManyLightFrame {
 SplatOptions many_light_splat_options(const FrameSnapshot& snap);
 
 // Uploads the members when they changed and adds the passes. Call end_many_lights() after the frame executed.
+// `count_overdraw`: the splat also counts its fragments per pixel ("many.lgh.overdraw"; --stats gives the
+// counters many.lgh.overdraw.* and many.lgh.rasterised.*).
 rt::Result<ManyLightFrame> add_many_lights(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
                                            ManyLightStorage& storage, const lgh::ManyLights& members,
-                                           BufferHandle& counters);
+                                           BufferHandle& counters, bool count_overdraw = false);
 
 // After the frame: keeps the buffers' states and, after a build, refits the hierarchy's storage; returns true
 // when the build overflowed the storage (it has been refitted: render the frame again).

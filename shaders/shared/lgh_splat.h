@@ -24,6 +24,16 @@ struct SplatParams {
     uint pad1, pad2;
 };
 
+// A light's screen quad, written once per light by pass lgh-splat-quads (shaders/splat/quads.comp) and read by
+// the splat's vertex shader for each corner.
+struct SplatQuad {
+    vec4 rect;       // NDC x0, y0, x1, y1 (splat_rect; moved into its tile when interleaving); x0 > x1: not drawn
+    float near_z;    // the quad's depth in a single draw and in far culling's first draw (0 when full screen)
+    float far_z;     // its depth in far culling's second draw (splat_far_depth; bounded supports only)
+    uint bounded;    // 1: a bounded support (not the top level)
+    uint pad;
+};
+
 // Emission profiles. A hierarchy holds lights of one profile: VPLs are cosine emitters about their (averaged)
 // normal; point lights entering a hierarchy as many-light members (issue 18) emit isotropically, so their
 // hierarchy is built separately and splatted with the isotropic profile (vpl.h: isotropic_radiance).

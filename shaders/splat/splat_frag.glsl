@@ -10,6 +10,12 @@
 #include "shared/lgh_shadow.h"
 #include "shared/lgh_splat.h"
 
+// The depth test runs before the shader. Without this the selection's slot atomics (side effects) would make it run
+// after: every fragment of a light's quad would be shaded, the receivers the depth test drops included (they lie
+// outside the support: B = 0, no candidate, no atomic, so the image is the same either way). On lavapipe this was
+// most of the shadowed splat's time (arena, 100K many-light members, 128^2, k 4: 1818 ms late, 631 ms early).
+layout(early_fragment_tests) in;
+
 layout(constant_id = 0) const bool k_raw_vpls = false;
 layout(constant_id = 2) const uint k_profile = 0u;   // k_lgh_profile_cosine (VPLs) or _isotropic (point lights)
 

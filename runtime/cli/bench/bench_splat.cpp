@@ -143,6 +143,15 @@ rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
     GL_TRY_ASSIGN(const double e, rt::metrics::relmse(lf.out.images.at("indirect"), irf.out.images.at("indirect")));
     report.figure("relmse_vs_ir_100k", e);
     report.figure("speedup_vs_ir_100k", ir_ms / lgh_ms);
+    // The same with lgh.min_level = 0: the raw VPLs within level 1's support of the receiver instead of level 1's
+    // grid lights, which removes the near field's aggregation error (the rest of the hierarchy is unchanged).
+    rt::Settings lgh2_raw = lgh2;
+    GL_TRY(lgh2_raw.set("lgh.min_level", "0"));
+    GL_TRY_ASSIGN(Frame rf, run.frame(w, h, lgh2_raw, "lgh-splat", false, {"indirect"}));
+    GL_TRY_ASSIGN(const double e_raw, rt::metrics::relmse(rf.out.images.at("indirect"), irf.out.images.at("indirect")));
+    GL_TRY_ASSIGN(const double raw_ms, run.median_ms(w, h, lgh2_raw, "lgh-splat", reps));
+    report.figure("relmse_vs_ir_100k_min_level0", e_raw);
+    report.figure("speedup_vs_ir_100k_min_level0", ir_ms / raw_ms);
     report.rows.push_back(cli::BenchRow{{"compare", std::string("lgh alpha 2 vs ir, unshadowed")},
                                         {"vpls", lf.out.counters["vpl.count"]},
                                         {"width", double(w)},

@@ -161,6 +161,43 @@ TEST_F(GpuTest, UnshadowedManyLightsConvergeToTheDirectSum) {
     EXPECT_LT(previous, 1e-3);
 }
 
+// --stats counts the many-light splat's fragments as it draws them (far culling on): blended <= rasterised at every
+// pixel, and counting changes nothing in the image.
+TEST_F(GpuTest, ManyLightSplatFragmentsAreCountedWithoutChangingTheImage) {
+    const rt::Scene scene = arena(500);
+    test::RenderSetup setup;
+    setup.width = setup.height = 48;
+    setup.settings = many_settings(true);
+    auto snap = test::snapshot_of(scene, setup);
+    ASSERT_TRUE(snap.ok()) << snap.error().message;
+    auto gpu = render::GpuRenderer::create(ctx());
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    render::FrameRequest plain;
+    plain.exports = {"many.direct"};
+    render::FrameRequest counted = plain;
+    counted.stats = true;
+    counted.exports.push_back("many.lgh.overdraw");
+    auto a = (*gpu)->render(*snap, plain);
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    auto b = (*gpu)->render(*snap, counted);
+    ASSERT_TRUE(b.ok()) << b.error().message;
+    EXPECT_EQ(a->counters.count("many.lgh.overdraw.mean"), 0u);
+    const rt::Image& od = b->images.at("many.lgh.overdraw");
+    size_t blended = 0;
+    for (size_t i = 0; i < od.rgba.size(); i += 4) {
+        EXPECT_LE(od.rgba[i], od.rgba[i + 1]);
+        blended += od.rgba[i] > 0.0f;
+    }
+    EXPECT_GT(blended, od.rgba.size() / 8);
+    EXPECT_GT(b->counters.at("many.lgh.overdraw.mean"), 1.0);
+    EXPECT_GE(b->counters.at("many.lgh.rasterised.mean"), b->counters.at("many.lgh.overdraw.mean"));
+    EXPECT_GE(b->counters.at("many.lgh.overdraw.max"), b->counters.at("many.lgh.overdraw.p95"));
+    const rt::Image& x = a->images.at("many.direct");
+    const rt::Image& y = b->images.at("many.direct");
+    ASSERT_EQ(x.rgba.size(), y.rgba.size());
+    EXPECT_EQ(std::memcmp(x.rgba.data(), y.rgba.data(), x.rgba.size() * sizeof(float)), 0);
+}
+
 bool has_many_passes(const std::string& plan) { return plan.find("many-lgh-splat") != std::string::npos; }
 
 // The frame graph leaves the many-light passes out when the frame has no members.
