@@ -19,6 +19,7 @@ const std::vector<OptionSpec> k_options = {
     {"frames", "N", "timed frames per configuration, each with new VPLs (default 3)"},
     {"set", "KEY=VALUE", "a render setting for every configuration", true},
     {"no-plot", "", "skip the matplotlib plot"},
+    {"validation", "", "enable the Vulkan validation layer (any message makes the exit code 1)"},
 };
 
 // scripts/plot_error_vs_time.py next to the source tree the binary was built from, or in the current folder.
@@ -60,6 +61,7 @@ int cmd_report(int argc, char** argv) {
         if (!sweep) return ErrorExit::report("report", sweep.error().message.c_str(), 1);
         o.sweep = std::move(*sweep);
     }
+    o.validation = args->has("validation");
     o.cache_dir = render::cpu::default_cache_dir();
     if (!args->has("no-plot")) {
         o.plot_script = find_plot_script();

@@ -36,7 +36,9 @@ struct Row {
 
 // The passes that make the indirect light.
 bool indirect_pass(const std::string& name) {
-    return name.rfind("vpl-", 0) == 0 || name.rfind("lgh-", 0) == 0 || name.rfind("shadow-", 0) == 0 || name == "ir";
+    for (const char* prefix : {"vpl-", "lgh-", "shadow-", "interleave-", "temporal"})
+        if (name.rfind(prefix, 0) == 0) return true;
+    return name == "ir";
 }
 
 std::vector<shared::Vpl> vpls_of(const render::FrameOutputs& o) {
@@ -62,7 +64,9 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     std::filesystem::create_directories(opt.out_dir, ec);
     if (ec) return rt::Error{rt::str(opt.out_dir, ": cannot create the output folder: ", ec.message())};
     GL_TRY_ASSIGN(rt::Scene scene, rt::load_scene(opt.scene));
-    GL_TRY_ASSIGN(auto ctx, render::vk::Context::create({}));
+    render::vk::ContextOptions co;
+    co.validation = opt.validation;
+    GL_TRY_ASSIGN(auto ctx, render::vk::Context::create(co));
     GL_TRY_ASSIGN(auto gpu, render::GpuRenderer::create(*ctx));
     render::cpu::CpuRenderer cpu;
     render::Extractor extractor;
@@ -107,21 +111,32 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
         Row row;
         row.config = c;
         std::vector<double> times;
-        for (int f = 0; f < std::max(1, opt.timing_frames); ++f) {
+        // A temporal sequence: its own renderer (no history from another configuration), the same VPLs in every
+        // frame, the filter on; the last frame is measured. Otherwise independent frames, the first measured.
+        const bool sequence = c.frames > 1;
+        std::unique_ptr<render::GpuRenderer> own;
+        if (sequence) {
+            GL_TRY_ASSIGN(own, render::GpuRenderer::create(*ctx));
+        }
+        render::GpuRenderer& renderer = sequence ? *own : *gpu;
+        const int frames = sequence ? c.frames : std::max(1, opt.timing_frames);
+        const int measured = sequence ? frames - 1 : 0;
+        for (int f = 0; f < frames; ++f) {
             rt::Settings s = base;
             GL_TRY(s.set("gi", c.method, "report"));
             if (c.method == "ir") GL_TRY(s.set("lgh.shadows", "on", "report"));
+            if (sequence) GL_TRY(s.set("temporal", "on", "report"));
             for (const auto& [k, v] : c.settings) GL_TRY(s.set(k, v, rt::str("sweep config '", c.name, "'")));
-            GL_TRY(s.set("seed", std::to_string(f), "report"));   // new VPLs every frame
+            GL_TRY(s.set("seed", std::to_string(sequence ? 0 : f), "report"));   // new VPLs every independent frame
             GL_TRY_ASSIGN(render::FrameSnapshot snap, snapshot(s));
             render::FrameRequest req;
-            if (f == 0) req.exports = {"indirect", "vpls", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo"};
-            GL_TRY_ASSIGN(render::FrameOutputs o, gpu->render(snap, req));
+            if (f == measured) req.exports = {"indirect", "vpls", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo"};
+            GL_TRY_ASSIGN(render::FrameOutputs o, renderer.render(snap, req));
             double ms = 0;
             for (const auto& p : o.passes)
                 if (indirect_pass(p.name)) ms += p.gpu_ms;
             times.push_back(ms);
-            if (f != 0) continue;
+            if (f != measured) continue;
             row.vpls = o.counters["vpl.count"];
             GL_TRY_ASSIGN(const rt::metrics::DiffStats d, rt::metrics::compare_images(o.final, reference));
             GL_TRY_ASSIGN(const rt::metrics::FlipResult fl, rt::metrics::flip_hdr(o.final, reference));
@@ -213,6 +228,7 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
         for (const Row& r : rows) {
             std::string set;
             for (const auto& [k, v] : r.config.settings) set += (set.empty() ? "" : " ") + k + "=" + v;
+            if (r.config.frames > 1) set += rt::str(" frames=", r.config.frames);
             csv << '"' << r.config.name << "\"," << r.config.method << ',' << r.vpls << ',' << r.time_ms << ','
                 << r.relmse << ',' << r.rmse << ',' << r.flip << ',' << r.lgh_relmse << ',' << r.lgh_stride << ",\""
                 << set << "\"\n";
@@ -224,13 +240,14 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     j["size"] = {opt.width, opt.height};
     j["device"] = ctx->info().describe();
     j["time_source"] = "GPU frame graph per-pass times of the indirect-light passes (lavapipe: host clock around "
-                       "one submission per pass); median of the timing frames, each with new VPLs";
+                       "one submission per pass); median of the timing frames, each with new VPLs (a temporal "
+                       "sequence: median over its frames, same VPLs, error of its last frame)";
     j["reference"] = {{"method", "CPU path tracer (Embree), no G-term bound"}, {"spp", opt.reference_spp},
                       {"seconds", pt_seconds}};
     j["configs"] = nlohmann::ordered_json::array();
     for (const Row& r : rows)
         j["configs"].push_back({{"name", r.config.name}, {"method", r.config.method}, {"settings", r.config.settings},
-                                {"vpls", r.vpls}, {"time_ms", r.time_ms}, {"relmse", r.relmse}, {"rmse", r.rmse},
+                                {"frames", r.config.frames}, {"vpls", r.vpls}, {"time_ms", r.time_ms}, {"relmse", r.relmse}, {"rmse", r.rmse},
                                 {"hdr_flip", r.flip}, {"relmse_vs_ir_same_vpls", r.lgh_relmse},
                                 {"ir_pixel_stride", r.lgh_stride}});
     j["budgets"] = budgets;
@@ -283,6 +300,8 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     }
     std::fprintf(stderr, "report: wrote %s/{results.csv,results.json,summary.md%s} in %.0f s\n", opt.out_dir.c_str(),
                  opt.plot_script.empty() ? "" : ",error_vs_time.png", total_s);
+    if (const int n = ctx->validation_errors() + ctx->validation_warnings(); n > 0)
+        return rt::Error{rt::str("report: the validation layer reported ", n, " message(s)")};
     return {};
 }
 

@@ -25,6 +25,7 @@ struct ErrorVsTimeOptions {
     double ir_rays_budget = 4e7;       // brute-force-with-visibility rays for one LGH approximation-error reference
     std::string cache_dir;             // converged references ("" = none)
     std::string plot_script;           // scripts/plot_error_vs_time.py ("" = no plots)
+    bool validation = false;           // Vulkan validation layer on; any message fails the report
 };
 
 rt::Status run_error_vs_time(const ErrorVsTimeOptions& options);

@@ -24,6 +24,15 @@ std::vector<SweepConfig> default_sweep() {
             for (const char* k : {"1", "4"})
                 s.push_back({rt::str("lgh ", vpl_label(vpls), " a", alpha, " k", k), "lgh",
                              {{"vpl.count", cli::cornell_vpl_slots(vpls)}, {"lgh.alpha", alpha}, {"shadow.samples", k}}});
+    // Interleaved sampling (4x4 tiles) and 16 temporally filtered frames on the larger hierarchies.
+    for (double vpls : {1e5, 1e6}) {
+        const std::map<std::string, std::string> a2k4 = {
+            {"vpl.count", cli::cornell_vpl_slots(vpls)}, {"lgh.alpha", "2"}, {"shadow.samples", "4"}};
+        std::map<std::string, std::string> n4 = a2k4;
+        n4["interleave"] = "4";
+        s.push_back({rt::str("lgh ", vpl_label(vpls), " a2 k4 n4"), "lgh", n4});
+        s.push_back({rt::str("lgh ", vpl_label(vpls), " a2 k4 t16"), "lgh", a2k4, 16});
+    }
     for (double vpls : {1e3, 3e3, 1e4})
         s.push_back({rt::str("ir ", vpl_label(vpls)), "ir", {{"vpl.count", cli::cornell_vpl_slots(vpls)}}});
     return s;
@@ -58,6 +67,11 @@ rt::Result<std::vector<SweepConfig>> load_sweep(const std::string& path) {
                     return rt::Error{rt::str(where, " (", sc.name, ").settings.", k, ": ", st.error().message)};
                 sc.settings[k] = value;
             }
+        }
+        if (c.contains("frames")) {
+            if (!c["frames"].is_number_integer() || c["frames"].get<long long>() < 1 || c["frames"].get<long long>() > 256)
+                return rt::Error{rt::str(where, " (", sc.name, ").frames: expected an integer from 1 to 256")};
+            sc.frames = c["frames"].get<int>();
         }
         out.push_back(std::move(sc));
     }

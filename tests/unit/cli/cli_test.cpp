@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "tests/support/test_paths.h"
@@ -110,6 +111,31 @@ TEST(Cli, HelpOnEverySubcommand) {
     }
 }
 
+// A small report end to end under the validation layer: an independent-frame configuration, a temporal sequence
+// and brute force, each with a finite error against the path tracer, in the CSV and the JSON.
+TEST(Cli, ReportRunsASweepWithATemporalSequence) {
+    const std::string dir = test::temp_dir();
+    const std::string sweep = write_file(dir, "sweep.json", R"({"configs": [
+        {"name": "lgh", "method": "lgh", "settings": {"vpl.count": 400, "shadow.samples": 1}},
+        {"name": "lgh t3", "method": "lgh", "settings": {"vpl.count": 400, "shadow.samples": 1}, "frames": 3},
+        {"name": "ir", "method": "ir", "settings": {"vpl.count": 400}}]})");
+    CliRun r = run("report error-vs-time --validation --no-plot --size 16x16 --spp 16 --frames 1 --sweep " + sweep +
+                   " --out " + dir + "/r");
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(dir + "/r/results.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string j = text.str();
+    EXPECT_NE(j.find("\"name\": \"lgh t3\""), std::string::npos) << j;
+    EXPECT_NE(j.find("\"frames\": 3"), std::string::npos) << j;
+    EXPECT_EQ(j.find("nan"), std::string::npos) << j;
+    std::ifstream csv(dir + "/r/results.csv");
+    std::string line;
+    int rows = -1;
+    while (std::getline(csv, line)) rows++;
+    EXPECT_EQ(rows, 3);
+}
+
 // gridlight report error-vs-time rejects a bad sweep file before rendering anything, naming file, config and field.
 TEST(Cli, ReportRejectsABadSweepFile) {
     const std::string dir = test::temp_dir();
@@ -123,8 +149,13 @@ TEST(Cli, ReportRejectsABadSweepFile) {
                    {"sweep2.json", "configs[0]", "lgh.alpha"});
     expect_failure(run("report error-vs-time --sweep " + write_file(dir, "sweep3.json", "{\"configs\": 3}")), 1,
                    {"sweep3.json", "configs"});
+    const std::string bad_frames = write_file(dir, "sweep4.json",
+        R"({"configs": [{"name": "a", "method": "lgh"}, {"name": "t", "method": "lgh", "frames": 0}]})");
+    expect_failure(run("report error-vs-time --sweep " + bad_frames + " --out " + dir + "/r4"), 1,
+                   {"sweep4.json", "configs[1]", "frames"});
     expect_failure(run("report nonsense"), 2, {"nonsense"});
     EXPECT_FALSE(std::filesystem::exists(dir + "/r1/results.csv"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/r4/results.csv"));
 }
 
 }  // namespace
