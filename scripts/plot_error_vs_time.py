@@ -33,6 +33,10 @@ def main():
         s = c["settings"]
         if c["method"] == "lgh":
             key = "LGH a=%s k=%s" % (s.get("lgh.alpha", "1"), s.get("shadow.samples", "4"))
+            if s.get("interleave", "1") != "1":
+                key += " %sx%s tiles" % (s["interleave"], s["interleave"])
+            if c.get("frames", 1) > 1:
+                key += " %d frames" % c["frames"]
         else:
             key = "brute-force IR"
         groups.setdefault(key, []).append((c["time_ms"], c["relmse"], c["name"]))

@@ -1,5 +1,6 @@
 // The configurations `gridlight report error-vs-time` runs: a method (lgh, ir) and its settings. The default sweep
-// spans the LGH's trade-offs (VPL count, α, k, interleaving, temporal filtering) with brute-force IR with visibility
+// spans the LGH's trade-offs (VPL count, α 1 / 2 (and 4 at 100K and 1M), k, interleaving, temporal filtering;
+// 25 configurations) with brute-force IR with visibility
 // as the baseline; a JSON file replaces it:
 //   {"configs": [{"name": "...", "method": "lgh"|"ir", "settings": {"key": value, ...}, "frames": N}, ...]}
 // "frames" (default 1, at most 256): N > 1 renders N frames of the static view with the temporal filter on and the
