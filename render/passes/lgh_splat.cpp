@@ -149,10 +149,9 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
                                                                               const QuadData& d) {
             vk::Cmd& cmd = pc.cmd();
             struct {
-                float alpha, eps2;
+                float alpha;
                 uint32_t min_level, capacity, interleave, width, height, tile_w, tile_h;
-            } push{options.alpha, options.eps * options.eps, options.min_level, 0, il.n, il.width, il.height,
-                   il.tile_w, il.tile_h};
+            } push{options.alpha, options.min_level, 0, il.n, il.width, il.height, il.tile_w, il.tile_h};
             auto run = [&](const vk::Pipeline& p, BufferHandle out, uint32_t capacity) {
                 cmd.bind(p);
                 cmd.bindings(vk::Bindings()

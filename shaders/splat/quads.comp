@@ -20,7 +20,7 @@ layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
 layout(set = 0, binding = 4, std430) readonly buffer CountBuf { uint vpl_count; uint overflow; } count;
 layout(set = 0, binding = 5, scalar) writeonly buffer QuadBuf { SplatQuad quads[]; };
 layout(push_constant) uniform Push {
-    float alpha; float eps2; uint min_level; uint capacity;   // capacity: quads the buffer holds
+    float alpha; uint min_level; uint capacity;   // capacity: quads the buffer holds
     uint interleave; uint width; uint height; uint tile_w; uint tile_h;
 } pc;
 
@@ -31,7 +31,7 @@ void main() {
     SplatParams p;
     p.alpha = pc.alpha;
     p.h1 = hdr.level[0].spacing;
-    p.eps2 = pc.eps2;
+    p.eps2 = 0.0;                       // the support does not depend on the G-term bound
     p.min_level = pc.min_level;
     p.top_level = hdr.levels;
     p.profile = k_lgh_profile_cosine;   // the support does not depend on the profile
