@@ -1,8 +1,8 @@
 // The LGH splat (`lgh-splat`, DESIGN.md §7): every grid light drawn as a camera-facing quad bounding its support
 // sphere (the top level and lights around the eye as full-screen quads), each fragment adding the light's
 // blended, unshadowed contribution at the pixel's G-buffer receiver into an additive RGBA32F target. The draw
-// counts come from the LGH header on the GPU (one indirect, non-instanced draw; a second one for the raw VPLs when
-// lgh.min_level = 0).
+// counts come from the LGH header on the GPU (pass lgh-splat-args: one indirect, non-instanced draw; a second one
+// for the raw VPLs when lgh.min_level = 0), each light's screen quad from pass lgh-splat-quads.
 #pragma once
 #include <string>
 
