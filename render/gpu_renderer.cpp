@@ -421,11 +421,12 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     graph::FrameGraph g(static_cast<uint32_t>(snap.width), static_cast<uint32_t>(snap.height));
     m.count_overdraw = request.stats;
     GL_TRY_ASSIGN(GpuRenderer::Impl::Frame f, m.build(g, snap));
-    // Fragment counts of the splats that counted them (FrameRequest::stats): the VPLs' and the many lights'.
-    std::vector<std::string> overdraw;
-    for (const char* name : {"lgh.overdraw", "many.lgh.overdraw"})
-        if (f.images.count(name)) overdraw.push_back(name);
-    for (const std::string& name : overdraw) g.export_resource(f.images.at(name));
+    // Fragment counts of the splats that counted them (FrameRequest::stats): the VPLs' and the many lights', as
+    // (count image, counter prefix).
+    std::vector<std::pair<std::string, std::string>> overdraw;
+    for (const char* prefix : {"lgh.", "many.lgh."})
+        if (f.images.count(rt::str(prefix, "overdraw"))) overdraw.emplace_back(rt::str(prefix, "overdraw"), prefix);
+    for (const auto& [image, prefix] : overdraw) g.export_resource(f.images.at(image));
     if (!overdraw.empty()) g.export_resource(f.images.at("gbuffer.position"));
     // debug.nonfinite: every stage output is kept and scanned after the frame.
     const bool scan = snap.settings.boolean("debug.nonfinite");
@@ -559,10 +560,9 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     }
     if (!overdraw.empty()) {
         GL_TRY_ASSIGN(const rt::Image position, fetch(f.images.at("gbuffer.position")));
-        for (const std::string& name : overdraw) {
-            GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at(name)));
+        for (const auto& [image, p] : overdraw) {
+            GL_TRY_ASSIGN(const rt::Image counts, fetch(f.images.at(image)));
             const passes::OverdrawStats st = passes::overdraw_stats(counts, position);
-            const std::string p = name.substr(0, name.size() - std::string("overdraw").size());   // "lgh.", "many.lgh."
             out.counters[p + "overdraw.mean"] = st.mean_blended;
             out.counters[p + "overdraw.p95"] = st.p95_blended;
             out.counters[p + "overdraw.max"] = st.max_blended;

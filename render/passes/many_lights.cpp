@@ -1,7 +1,6 @@
 #include "render/passes/many_lights.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "render/stage_buffer.h"
 #include "render/vk/context.h"
