@@ -247,8 +247,8 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     j["configs"] = nlohmann::ordered_json::array();
     for (const Row& r : rows)
         j["configs"].push_back({{"name", r.config.name}, {"method", r.config.method}, {"settings", r.config.settings},
-                                {"frames", r.config.frames}, {"vpls", r.vpls}, {"time_ms", r.time_ms}, {"relmse", r.relmse}, {"rmse", r.rmse},
-                                {"hdr_flip", r.flip}, {"relmse_vs_ir_same_vpls", r.lgh_relmse},
+                                {"frames", r.config.frames}, {"vpls", r.vpls}, {"time_ms", r.time_ms},
+                                {"relmse", r.relmse}, {"rmse", r.rmse}, {"hdr_flip", r.flip}, {"relmse_vs_ir_same_vpls", r.lgh_relmse},
                                 {"ir_pixel_stride", r.lgh_stride}});
     j["budgets"] = budgets;
     j["clamping_bias"] = clamp;

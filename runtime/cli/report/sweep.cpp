@@ -33,7 +33,8 @@ std::vector<SweepConfig> default_sweep() {
         s.push_back({rt::str("lgh ", vpl_label(vpls), " a2 k4 n4"), "lgh", n4});
         s.push_back({rt::str("lgh ", vpl_label(vpls), " a2 k4 t16"), "lgh", a2k4, 16});
         // The accurate end: alpha 4 (about 4x the alpha-2 splat at 1M VPLs; with 1M VPLs at 128^2 it is the
-        // only configuration whose total error went below brute force with 10K VPLs, 0.0102 vs 0.0106).
+        // only configuration whose total error went below brute force with 10K VPLs: 0.0102 and 0.0105 in two
+        // runs, against 0.0106).
         std::map<std::string, std::string> a4 = a2k4;
         a4["lgh.alpha"] = "4";
         s.push_back({rt::str("lgh ", vpl_label(vpls), " a4 k4"), "lgh", a4});
