@@ -256,6 +256,8 @@ struct GpuRenderer::Impl {
         // Indirect light from VPLs: only for a GI mode that uses them and a scene with emitters.
         const std::string gi = snap.gi();
         if (gi == "pathtrace") return rt::Error{"gi=pathtrace is the CPU path tracer: use --backend cpu"};
+        if ((gi == "ir" || gi == "lgh") && snap.settings.boolean("ir.bias_compensation"))
+            return rt::Error{"ir.bias_compensation is built on the CPU path only (Embree gather rays): use --backend cpu"};
         if ((gi == "ir" || gi == "lgh") && !snap.emitters.empty()) {
             GL_TRY_ASSIGN(VplPlan plan, plan_vpl_paths(snap));
             GL_TRY(vpl_storage.reserve(ctx, plan.capacity));

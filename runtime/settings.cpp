@@ -67,6 +67,10 @@ const SettingSpec k_table[] = {
     {"temporal.normal_threshold", T::real, "0.9", -1, 1, "", "least dot(n_prev, n) that keeps history"},
     {"temporal.clamp", T::real, "2", 0, 16, "", "history clamped to the 3x3 neighbourhood's mean +- this many standard deviations (0 = no clamp)"},
     {"temporal.light_threshold", T::real, "0.005", 0, 1000, "", "on a frame whose emitters changed (LGH rebuilt), relative change of a pixel's unshadowed splat that drops its history"},
+    {"ir.bias_compensation", T::boolean, "off", 0, 0, "",
+     "CPU backend (gi=ir or lgh): add the light the G-term bound drops, gathered by path tracing from each pixel "
+     "(render/cpu/bias_compensation.h); the \"compensation\" image"},
+    {"ir.compensation_spp", T::integer, "16", 1, 65536, "", "gather directions per pixel of ir.bias_compensation"},
     {"spp", T::integer, "64", 1, 1 << 20, "", "samples per pixel of the CPU path tracer (gi=pathtrace)"},
     {"pt.max_depth", T::integer, "64", 1, 1024, "", "most bounces of a path-tracer path (Russian roulette ends most earlier)"},
     {"gpu.memory_budget", T::integer, "0", 0, 1 << 24, "",

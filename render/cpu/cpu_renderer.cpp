@@ -5,6 +5,7 @@
 #include <cstring>
 #include <optional>
 
+#include "render/cpu/bias_compensation.h"
 #include "render/cpu/cpu_interleave.h"
 #include "render/cpu/cpu_lgh_shadow.h"
 #include "render/cpu/cpu_lgh_splat.h"
@@ -104,7 +105,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
 
     // VPLs and the indirect light, as on the GPU path.
     const std::string gi = snap.gi();
-    rt::Image indirect, unshadowed;
+    rt::Image indirect, unshadowed, compensation;
     const std::vector<shared::Vpl>* vpls = inputs.vpls;
     bool vpls_regenerated = false;   // the lights changed: the mirror of the GPU's LGH rebuild
     bool temporal_ran = false;
@@ -220,6 +221,16 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
             }
             terms.push_back(&indirect);
         }
+        if ((gi == "ir" || gi == "lgh") && snap.settings.boolean("ir.bias_compensation")) {
+            StageClock c(out, "bias-compensation");
+            GL_TRY_ASSIGN(Compensation comp,
+                          cpu_bias_compensation(snap, *g, *vpls, *rays_, compensation_options(snap)));
+            compensation = std::move(comp.radiance);
+            terms.push_back(&compensation);
+            if (request.want("compensation.removed")) out.images["compensation.removed"] = std::move(comp.removed);
+            out.counters["compensation.gathers"] = double(comp.gathers);
+            out.counters["compensation.rays"] = double(comp.rays);
+        }
     }
 
     if (!temporal_ran && temporal_) temporal_->valid = false;   // a frame without the filter: the next starts again
@@ -254,6 +265,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
     keep("gbuffer.motion", g->motion);
     keep("direct", direct);
     if (!indirect.rgba.empty()) keep("indirect", indirect);
+    if (!compensation.rgba.empty()) keep("compensation", compensation);
     if (gi == "lgh" && !indirect.rgba.empty()) keep("indirect.unshadowed", unshadowed.rgba.empty() ? indirect : unshadowed);
     if (!snap.terrains.empty()) {
         keep("terrain.gi", terrain.gi);
@@ -272,6 +284,7 @@ rt::Result<FrameOutputs> CpuRenderer::render(const FrameSnapshot& snap, const Fr
                                           {"direct", "cpu direct", &direct}};
         if (!unshadowed.rgba.empty()) stages.push_back({"indirect.unshadowed", "cpu lgh-splat", &unshadowed});
         if (!indirect.rgba.empty()) stages.push_back({"indirect", rt::str("cpu ", gi), &indirect});
+        if (!compensation.rgba.empty()) stages.push_back({"compensation", "cpu bias-compensation", &compensation});
         if (!snap.terrains.empty()) stages.push_back({"terrain.gi", "cpu heightfield", &terrain.gi});
         stages.push_back({"final", "cpu compose", &out.final});
         GL_TRY(first_non_finite(stages));

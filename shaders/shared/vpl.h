@@ -42,6 +42,13 @@ GRID_FN vec3 vpl_radiance(vec3 y, vec3 n_y, vec3 phi, vec3 x, vec3 n, vec3 albed
     return phi * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
 }
 
+// The fraction of the unbounded G-term that the bound removes: 1 − (G with d² + ε²)/(G with d²) = ε²/(d² + ε²),
+// the same for every cosine. Bias compensation (render/cpu/bias_compensation.h) gathers the light this drops.
+GRID_FN float g_bound_removed_fraction(float d2, float eps2) {
+    float s = d2 + eps2;
+    return s > 0.0f ? eps2 / s : 0.0f;
+}
+
 // Isotropic emitters (point lights entering an LGH as many-light members, issue 18). A point light of radiant
 // intensity I (W/sr) emits flux Φ = 4π I in every direction alike: its radiant intensity toward x is Φ/(4π) with
 // no cosθ_y factor, and its contribution to the radiance leaving x is Φ·(ρ_x/π)·cosθ_x/(4π·(d² + ε²)). With

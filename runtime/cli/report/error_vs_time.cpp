@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "render/cpu/bias_compensation.h"
 #include "render/cpu/cpu_renderer.h"
 #include "render/gpu_renderer.h"
 #include "render/snapshot/extract.h"
@@ -178,7 +179,9 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
     }
 
     // The clamping bias: brute force with visibility on about 3K VPLs as the G-term bound varies, against the
-    // path tracer (no bound).
+    // path tracer (no bound), and the same frames with the bias compensation (render/cpu/bias_compensation.h,
+    // CPU gather rays on the GPU frame's G-buffer and VPLs) added. "Corners": the pixels where the bound removes
+    // at least 2 % of the hemisphere's G-term (the compensation's own measure).
     nlohmann::ordered_json clamp = nlohmann::ordered_json::array();
     for (const char* eps : {"0.001", "0.003", "0.01", "0.03", "0.1"}) {
         rt::Settings s = base;
@@ -188,16 +191,48 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
         GL_TRY(s.set("lgh.epsilon", eps, "report"));
         GL_TRY(s.set("seed", "0", "report"));
         GL_TRY_ASSIGN(render::FrameSnapshot snap, snapshot(s));
-        GL_TRY_ASSIGN(render::FrameOutputs o, gpu->render(snap, {}));
+        render::FrameRequest req;
+        req.exports = {"vpls", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo"};
+        GL_TRY_ASSIGN(render::FrameOutputs o, gpu->render(snap, req));
+        render::cpu::GBufferImages g;
+        g.position = o.images.at("gbuffer.position");
+        g.normal = o.images.at("gbuffer.normal");
+        g.albedo = o.images.at("gbuffer.albedo");
+        render::cpu::CompensationOptions co = render::cpu::compensation_options(snap);
+        co.spp = opt.compensation_spp;
+        const auto t_comp = std::chrono::steady_clock::now();
+        GL_TRY_ASSIGN(const render::cpu::Compensation comp,
+                      render::cpu::cpu_bias_compensation(snap, g, vpls_of(o), *cpu.rays(), co));
+        const double comp_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_comp).count();
+        rt::Image compensated = o.final;
+        for (size_t i = 0; i < compensated.rgba.size(); i += 4)
+            for (int k = 0; k < 3; ++k) compensated.rgba[i + k] += comp.radiance.rgba[i + k];
         GL_TRY_ASSIGN(const rt::metrics::DiffStats d, rt::metrics::compare_images(o.final, reference));
-        double sum_ir = 0, sum_pt = 0;
-        for (size_t i = 0; i < reference.rgba.size(); i += 4)
+        GL_TRY_ASSIGN(const rt::metrics::DiffStats dc, rt::metrics::compare_images(compensated, reference));
+        double sum_ir = 0, sum_pt = 0, sum_c = 0, corner_ir = 0, corner_pt = 0, corner_c = 0;
+        size_t corners = 0;
+        for (size_t i = 0; i < reference.rgba.size(); i += 4) {
+            const bool corner = comp.removed.rgba[i] >= 0.02f;
+            corners += corner ? 1 : 0;
             for (int k = 0; k < 3; ++k) {
                 sum_ir += o.final.rgba[i + k];
                 sum_pt += reference.rgba[i + k];
+                sum_c += compensated.rgba[i + k];
+                if (!corner) continue;
+                corner_ir += o.final.rgba[i + k];
+                corner_pt += reference.rgba[i + k];
+                corner_c += compensated.rgba[i + k];
             }
+        }
+        auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
         clamp.push_back({{"epsilon", std::stod(eps)}, {"relmse_vs_pathtrace", d.relmse},
-                         {"energy_ratio_vs_pathtrace", sum_pt > 0 ? sum_ir / sum_pt : 0.0}});
+                         {"energy_ratio_vs_pathtrace", ratio(sum_ir, sum_pt)},
+                         {"compensated_relmse_vs_pathtrace", dc.relmse},
+                         {"compensated_energy_ratio_vs_pathtrace", ratio(sum_c, sum_pt)},
+                         {"corner_pixels", corners}, {"corner_energy_ratio_vs_pathtrace", ratio(corner_ir, corner_pt)},
+                         {"compensated_corner_energy_ratio_vs_pathtrace", ratio(corner_c, corner_pt)},
+                         {"compensation_seconds", comp_s}, {"compensation_spp", co.spp},
+                         {"compensation_gathers", double(comp.gathers)}});
     }
 
     // The budget check: for budgets from 1 % to 100 % of brute-force IR with 10K VPLs, the best LGH and the best IR.
@@ -280,15 +315,26 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
                           b["best_ir_relmse"].get<double>(), b["verdict"].get<std::string>().c_str());
             md << line;
         }
-        md << "\n(-1: no configuration of that method fits the budget.)\n\n## Clamping bias (IR, about 3K VPLs, vs the path tracer)\n\n"
-              "| ε / scene radius | relmse | energy IR / path tracer |\n|---|---|---|\n";
+        md << "\n(-1: no configuration of that method fits the budget.)\n\n## Clamping bias and its compensation (IR, "
+              "about 3K VPLs, vs the path tracer)\n\n"
+              "Bounded: the G-term bound d² -> d² + ε². Compensated: plus the light the bound removes, gathered by CPU "
+              "path tracing from each pixel (`--set ir.bias_compensation=on`, render/cpu/bias_compensation.h; its "
+              "wall time on this machine). Corners: the pixels where the bound removes at least 2 % of the G-term. "
+              "Energy ratios stay below 1 by the VPLs' bounce cap even without a bound.\n\n"
+              "| ε / scene radius | relmse | compensated | energy | compensated | corner px | corner energy | "
+              "compensated | compensation s |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const auto& c : clamp) {
-            char line[256];
-            std::snprintf(line, sizeof line, "| %g | %.4f | %.4f |\n", c["epsilon"].get<double>(),
-                          c["relmse_vs_pathtrace"].get<double>(), c["energy_ratio_vs_pathtrace"].get<double>());
+            char line[384];
+            std::snprintf(line, sizeof line, "| %g | %.4f | %.4f | %.4f | %.4f | %d | %.4f | %.4f | %.2f |\n",
+                          c["epsilon"].get<double>(), c["relmse_vs_pathtrace"].get<double>(),
+                          c["compensated_relmse_vs_pathtrace"].get<double>(),
+                          c["energy_ratio_vs_pathtrace"].get<double>(),
+                          c["compensated_energy_ratio_vs_pathtrace"].get<double>(), c["corner_pixels"].get<int>(),
+                          c["corner_energy_ratio_vs_pathtrace"].get<double>(),
+                          c["compensated_corner_energy_ratio_vs_pathtrace"].get<double>(),
+                          c["compensation_seconds"].get<double>());
             md << line;
         }
-        md << "\nBias compensation (seed 000) is not implemented; the energy column shows what the bound removes.\n";
     }
     if (!opt.plot_script.empty()) {
         const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";

@@ -23,6 +23,7 @@ struct ErrorVsTimeOptions {
     uint32_t reference_spp = 4096;     // path-traced reference
     int timing_frames = 3;             // frames per configuration (new VPLs each); the median time
     double ir_rays_budget = 4e7;       // brute-force-with-visibility rays for one LGH approximation-error reference
+    uint32_t compensation_spp = 32;    // gather directions per pixel of the clamping table's bias compensation
     std::string cache_dir;             // converged references ("" = none)
     std::string plot_script;           // scripts/plot_error_vs_time.py ("" = no plots)
     bool validation = false;           // Vulkan validation layer on; any message fails the report
