@@ -295,7 +295,8 @@ struct GpuRenderer::Impl {
                 if (sp.overdraw.valid() && !tiled) f.images["lgh.overdraw"] = sp.overdraw;
                 if (sp.overdraw.valid() && tiled) {   // counted per de-interleaved pixel: back in screen order
                     GL_TRY_ASSIGN(const std::vector<graph::ImageHandle> od,
-                                  passes::add_reinterleave(g, env, il, {sp.overdraw}, {"lgh.overdraw"}));
+                                  passes::add_reinterleave(g, env, il, {sp.overdraw}, {"lgh.overdraw"},
+                                                           "interleave-merge-overdraw"));
                     f.images["lgh.overdraw"] = od[0];
                 }
                 graph::ImageHandle unshadowed = sp.indirect;

@@ -104,15 +104,16 @@ rt::Result<GBuffer> add_deinterleave(graph::FrameGraph& g, PassEnv& env, const G
 rt::Result<std::vector<ImageHandle>> add_reinterleave(graph::FrameGraph& g, PassEnv& env,
                                                       const shared::InterleaveLayout& layout,
                                                       const std::vector<ImageHandle>& tiles,
-                                                      const std::vector<std::string>& names) {
-    GL_TRY(check_count("interleave-merge", tiles.size(), names.size()));
+                                                      const std::vector<std::string>& names,
+                                                      const std::string& pass) {
+    GL_TRY(check_count(pass.c_str(), tiles.size(), names.size()));
     GL_TRY_ASSIGN(const vk::Pipeline* p, env.pipelines.compute("interleave/reinterleave.comp"));
     struct Data {
         ImageHandle in[3], out[3];
         uint32_t count = 0;
     };
     const Data& d = g.add_pass<Data>(
-        "interleave-merge",
+        pass,
         [&](graph::Builder& b, Data& d) {
             d.count = uint32_t(tiles.size());
             for (uint32_t i = 0; i < d.count; ++i) {

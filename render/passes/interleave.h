@@ -28,11 +28,13 @@ InterleaveFilterOptions interleave_filter_options(const FrameSnapshot& snap);
 rt::Result<GBuffer> add_deinterleave(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,
                                      const shared::InterleaveLayout& layout);
 
-// Up to three de-interleaved images back in screen order, named `names`.
+// Up to three de-interleaved images back in screen order, named `names`, by a pass named `pass` (a frame may
+// merge more than one set: the splat's overdraw count has its own).
 rt::Result<std::vector<ImageHandle>> add_reinterleave(graph::FrameGraph& g, PassEnv& env,
                                                       const shared::InterleaveLayout& layout,
                                                       const std::vector<ImageHandle>& tiles,
-                                                      const std::vector<std::string>& names);
+                                                      const std::vector<std::string>& names,
+                                                      const std::string& pass = "interleave-merge");
 
 // The geometry-aware filter over up to three screen images (with the screen G-buffer), named `names`.
 rt::Result<std::vector<ImageHandle>> add_interleave_filter(graph::FrameGraph& g, PassEnv& env, const GBuffer& gb,

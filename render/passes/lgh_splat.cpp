@@ -19,6 +19,7 @@ SplatOptions splat_options(const FrameSnapshot& snap) {
     o.frame_seed = shared::shadow_frame_seed(snap.seed, static_cast<uint32_t>(snap.frame));
     o.reverse_order = snap.settings.boolean("debug.reverse_splat");
     o.interleave = static_cast<uint32_t>(snap.settings.integer("interleave"));
+    o.tile_cull = snap.settings.boolean("lgh.tile_cull");
     return o;
 }
 
@@ -80,10 +81,12 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     if (options.min_level == 0) {
         GL_TRY_ASSIGN(vpl_pipe, graphics(true));
     }
+    const bool tile_cull = options.tile_cull;
     auto quads_pipeline = [&](bool raw_vpls) {
-        vk::ComputePipelineDesc d{"splat/quads.comp"};
+        const char* shader = tile_cull ? "splat/quads_tiles.comp" : "splat/quads.comp";
+        vk::ComputePipelineDesc d{shader};
         d.spec.set(0, raw_vpls ? 1u : 0u);
-        return env.pipelines.compute(raw_vpls ? "splat/quads.comp:vpls" : "splat/quads.comp", d);
+        return env.pipelines.compute(rt::str(shader, raw_vpls ? ":vpls" : ""), d);
     };
     GL_TRY_ASSIGN(const vk::Pipeline* quad_pipe, quads_pipeline(false));
     const vk::Pipeline* vpl_quad_pipe = nullptr;
@@ -122,11 +125,44 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             cmd.dispatch(1);
         });
 
+    // The receivers' depth range per tile of the splat's image (shaders/splat/tiles.comp).
+    const uint32_t tiles_x = (fb_w + shared::k_splat_tile - 1) / shared::k_splat_tile;
+    const uint32_t tiles_y = (fb_h + shared::k_splat_tile - 1) / shared::k_splat_tile;
+    const SceneHandles sh = env.h;
+    struct TileData {
+        BufferHandle frame, tiles;
+        ImageHandle position;
+    };
+    BufferHandle tiles;
+    if (tile_cull) {
+        GL_TRY_ASSIGN(const vk::Pipeline* tiles_pipe, env.pipelines.compute("splat/tiles.comp"));
+        const TileData& t = g.add_pass<TileData>(
+            prefixed_pass(options, "lgh-splat-tiles"),
+            [&](graph::Builder& b, TileData& d) {
+                d.frame = b.read(sh.frame, Access::storage_read_compute);
+                d.position = b.read(gb.position, Access::storage_read_compute);
+                d.tiles = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.tiles"),
+                                                  {VkDeviceSize(tiles_x) * tiles_y * 8}),
+                                  Access::storage_write_compute);
+            },
+            [tiles_pipe, fb_w, fb_h, tiles_x, tiles_y](graph::PassContext& pc, const TileData& d) {
+                vk::Cmd& cmd = pc.cmd();
+                cmd.bind(*tiles_pipe);
+                cmd.bindings(vk::Bindings()
+                                 .buffer(0, pc.buffer(d.frame))
+                                 .storage_image(1, pc.view(d.position))
+                                 .buffer(2, pc.buffer(d.tiles)));
+                struct { uint32_t width, height, tiles_x, tiles_y; } push{fb_w, fb_h, tiles_x, tiles_y};
+                cmd.push(push);
+                cmd.dispatch((fb_w + 63) / 64, tiles_y);   // 64 pixel columns = 8 tiles per workgroup
+            });
+        tiles = t.tiles;
+    }
+
     // Every light's screen quad, once per light (shaders/splat/quads.comp), for the vertex shader to pick corners from.
     struct QuadData {
-        BufferHandle frame, header, lights, vpls, count, quads, vpl_quads;
+        BufferHandle frame, header, lights, vpls, count, tiles, quads, vpl_quads;
     };
-    const SceneHandles sh = env.h;
     const bool raw = options.min_level == 0;
     const QuadData& q = g.add_pass<QuadData>(
         prefixed_pass(options, "lgh-splat-quads"),
@@ -136,6 +172,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             d.lights = b.read(lgh.lights, Access::storage_read_compute);
             d.vpls = b.read(vpls.vpls, Access::storage_read_compute);
             d.count = b.read(vpls.count, Access::storage_read_compute);
+            if (tile_cull) d.tiles = b.read(tiles, Access::storage_read_compute);
             const VkDeviceSize quad = sizeof(shared::SplatQuad);
             d.quads = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.quads"),
                                               {quad * std::max(light_capacity, 1u)}),
@@ -145,22 +182,26 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
                                                       {quad * std::max(vpl_capacity, 1u)}),
                                       Access::storage_write_compute);
         },
-        [quad_pipe, vpl_quad_pipe, options, il, light_capacity, vpl_capacity](graph::PassContext& pc,
-                                                                              const QuadData& d) {
+        [quad_pipe, vpl_quad_pipe, options, il, light_capacity, vpl_capacity, fb_w, fb_h, tiles_x,
+         tiles_y](graph::PassContext& pc, const QuadData& d) {
             vk::Cmd& cmd = pc.cmd();
             struct {
                 float alpha;
                 uint32_t min_level, capacity, interleave, width, height, tile_w, tile_h;
-            } push{options.alpha, options.min_level, 0, il.n, il.width, il.height, il.tile_w, il.tile_h};
+                uint32_t fb_w, fb_h, tiles_x, tiles_y;
+            } push{options.alpha, options.min_level, 0,      il.n, il.width, il.height, il.tile_w, il.tile_h,
+                   fb_w,          fb_h,              tiles_x, tiles_y};
             auto run = [&](const vk::Pipeline& p, BufferHandle out, uint32_t capacity) {
                 cmd.bind(p);
-                cmd.bindings(vk::Bindings()
-                                 .buffer(0, pc.buffer(d.frame))
-                                 .buffer(1, pc.buffer(d.header))
-                                 .buffer(2, pc.buffer(d.lights))
-                                 .buffer(3, pc.buffer(d.vpls))
-                                 .buffer(4, pc.buffer(d.count))
-                                 .buffer(5, pc.buffer(out)));
+                vk::Bindings bd;
+                bd.buffer(0, pc.buffer(d.frame))
+                    .buffer(1, pc.buffer(d.header))
+                    .buffer(2, pc.buffer(d.lights))
+                    .buffer(3, pc.buffer(d.vpls))
+                    .buffer(4, pc.buffer(d.count))
+                    .buffer(5, pc.buffer(out));
+                if (options.tile_cull) bd.buffer(6, pc.buffer(d.tiles));
+                cmd.bindings(bd);
                 push.capacity = capacity;
                 cmd.push(push);
                 cmd.dispatch_linear(capacity);

@@ -4,7 +4,7 @@
 // with the isotropic emission profile; visibility comes from the same k-sample selection, shadow rays and
 // ratio estimator (direct.shadows), denoised:
 //   many-lgh-*           the hierarchy (only when the members moved or the build settings changed; else imported)
-//   many-lgh-splat-args, many-lgh-splat-quads, many-shadow-clear, many-lgh-splat
+//   many-lgh-splat-args, many-lgh-splat-tiles, many-lgh-splat-quads, many-shadow-clear, many-lgh-splat
 //                                                            unshadowed light + shadow-sample selection
 //   many-shadow-trace, many-shadow-denoise                   S, U and splat x R
 // Stage outputs: "many.unshadowed", "many.shadow.s", "many.shadow.u", "many.direct" (the term compose adds).

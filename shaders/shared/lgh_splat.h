@@ -139,6 +139,19 @@ GRID_FN float splat_far_depth(mat4 view_proj, vec3 centre, float support) {
     return c.w > 0.0f ? min(c.z / c.w, 1.0f) : 1.0f;
 }
 
+// Tile culling of the splat's quads (pass lgh-splat-tiles, then lgh-splat-quads). Per k_splat_tile² pixels of
+// the splat's image, the least and greatest NDC depth of the receivers there (x > y: no receiver). A receiver
+// inside a light's support sphere has its depth within the sphere's [near_z, far_z] (perspective depth grows with
+// the view distance), so a tile whose depth range misses that interval holds only receivers outside the support
+// (B = 0) and the quad need not cover it. The margin covers the rounding of the two projections.
+GRID_CONST uint k_splat_tile = 4u;
+GRID_CONST uint k_splat_tile_max = 256u;   // a quad over more tiles than this is kept whole (bounded work per light)
+GRID_CONST float k_splat_tile_margin = 1e-5f;
+
+GRID_FN bool splat_tile_overlaps(vec2 tile, float near_z, float far_z) {
+    return tile.x <= tile.y && tile.y >= near_z - k_splat_tile_margin && tile.x <= far_z + k_splat_tile_margin;
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Interleaved sampling (issue L5): n x n tiles of tw x th = ceil(W/n) x ceil(H/n) pixels each, side by side in a
 // de-interleaved image of n tw x n th pixels. Screen pixel (x, y) lives in tile (x mod n, y mod n) at

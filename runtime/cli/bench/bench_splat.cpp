@@ -174,7 +174,7 @@ rt::Status bench_splat(const cli::BenchArgs& args, cli::BenchReport& report) {
                                             {"ir_64x36_ms", small.pass_ms},
                                             {"ir_scaled_ms", ir_scaled}});
     }
-    report.notes.push_back("cornell; splat = the lgh-splat-args + lgh-splat-quads + lgh-splat passes; per-pass times from the frame "
+    report.notes.push_back("cornell; splat = the lgh-splat-args + lgh-splat-tiles + lgh-splat-quads + lgh-splat passes; per-pass times from the frame "
                            "graph (lavapipe: host clock around one submission per pass), medians of --reps frames "
                            "after a warm-up, the LGH imported; overdraw = blended fragments per pixel with geometry "
                            "from one counting frame; the talk reports 135 -> 254 fragments and 15 -> 37 ms from 1K to "

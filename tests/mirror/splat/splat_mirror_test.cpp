@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
+#include <numeric>
 
 #include "ecs/components/camera.h"
 #include "ecs/components/spot_light.h"
@@ -254,5 +256,66 @@ TEST_F(GpuTest, UnchangedVplsKeepTheLghAcrossFrames) {
     EXPECT_NE(std::find(f1->imported.begin(), f1->imported.end(), "lgh"), f1->imported.end());
     EXPECT_EQ(f0->images.at("indirect.unshadowed").rgba, f1->images.at("indirect.unshadowed").rgba);
 }
+
+// Tile culling (lgh.tile_cull, shared/lgh_splat.h) only takes away fragments outside every light's support: the
+// images are bit-identical with it off — unshadowed, with shadow-sample selection, interleaved, with raw VPLs at
+// level 0, and with the eye inside light volumes — and fewer fragments are rasterised.
+struct CullCase {
+    const char* name;
+    std::vector<std::pair<const char*, const char*>> set;
+    bool eye_inside = false;
+};
+
+class TileCull : public GpuTest, public ::testing::WithParamInterface<CullCase> {};
+
+TEST_P(TileCull, SameImageFewerFragments) {
+    rt::Scene scene = builtin("cornell");
+    if (GetParam().eye_inside) {
+        ecs::Transform tr = scene.registry.get<ecs::Transform>(scene.camera);
+        tr.position = glm::vec3(0.278f, 0.03f, 0.05f);   // inside the box, 3 cm over the floor
+        scene.registry.replace<ecs::Transform>(scene.camera, tr);
+    }
+    std::map<std::string, render::FrameOutputs> out;
+    for (const char* cull : {"on", "off"}) {
+        test::RenderSetup setup;
+        setup.width = 96;
+        setup.height = 64;
+        setup.settings = lgh_settings("30000", "1", "1");
+        for (const auto& [k, v] : GetParam().set) ASSERT_TRUE(setup.settings.set(k, v).ok()) << k;
+        ASSERT_TRUE(setup.settings.set("lgh.tile_cull", cull).ok());
+        auto snap = test::snapshot_of(scene, setup);
+        ASSERT_TRUE(snap.ok()) << snap.error().message;
+        render::FrameRequest req;
+        req.exports = {"indirect", "indirect.unshadowed"};
+        req.stats = true;
+        auto gpu = render::GpuRenderer::create(ctx());
+        ASSERT_TRUE(gpu.ok());
+        auto f = (*gpu)->render(*snap, req);
+        ASSERT_TRUE(f.ok()) << f.error().message;
+        EXPECT_EQ(f->plan.find("'lgh-splat-tiles'") != std::string::npos, std::string(cull) == "on");
+        out[cull] = std::move(*f);
+    }
+    const render::FrameOutputs &on = out.at("on"), &off = out.at("off");
+    for (const char* image : {"indirect", "indirect.unshadowed"}) {
+        if (!off.images.count(image)) continue;
+        EXPECT_EQ(on.images.at(image).rgba, off.images.at(image).rgba) << image;
+    }
+    EXPECT_GT(std::accumulate(on.images.at("indirect").rgba.begin(), on.images.at("indirect").rgba.end(), 0.0), 0.0);
+    EXPECT_EQ(on.counters.at("lgh.overdraw.mean"), off.counters.at("lgh.overdraw.mean"));
+    const double r_on = on.counters.at("lgh.rasterised.mean"), r_off = off.counters.at("lgh.rasterised.mean");
+    std::printf("%s: rasterised fragments per pixel %.1f with tile culling, %.1f without (blended %.1f)\n",
+                GetParam().name, r_on, r_off, on.counters.at("lgh.overdraw.mean"));
+    EXPECT_LE(r_on, r_off);
+    if (!GetParam().eye_inside) {
+        EXPECT_LT(r_on, 0.97 * r_off);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Modes, TileCull,
+    ::testing::Values(CullCase{"unshadowed", {}}, CullCase{"shadowed", {{"lgh.shadows", "on"}, {"shadow.samples", "4"}}},
+                      CullCase{"interleaved", {{"interleave", "2"}}}, CullCase{"raw_vpls", {{"lgh.min_level", "0"}}},
+                      CullCase{"alpha2", {{"lgh.alpha", "2"}}}, CullCase{"eye_inside", {}, true}),
+    [](const ::testing::TestParamInfo<CullCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
