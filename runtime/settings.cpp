@@ -23,7 +23,7 @@ const SettingSpec k_table[] = {
     {"lgh.alpha", T::real, "1", 0.25, 16, "", "blending radius factor, r = alpha * h"},
     {"lgh.min_level", T::integer, "1", 0, 1, "", "finest level drawn (0 = raw VPLs near the receiver)"},
     {"lgh.tile_cull", T::boolean, "on", 0, 0, "",
-     "shrink each light's splat quad to the 8x8-pixel tiles whose receivers' depths can meet its support (the same "
+     "shrink each light's splat quad to the 4x4-pixel tiles whose receivers' bounding box comes within its support (the same "
      "image, fewer rasterised fragments; off for comparisons)"},
     {"lgh.epsilon", T::real, "0.01", 0, 1, "", "G-term bound epsilon as a fraction of the scene radius"},
     {"lgh.shadows", T::boolean, "on", 0, 0, "", "visibility of the indirect (LGH) light"},

@@ -125,12 +125,12 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             cmd.dispatch(1);
         });
 
-    // The receivers' depth range per tile of the splat's image (shaders/splat/tiles.comp).
+    // The receivers' bounding box per tile of the splat's image (shaders/splat/tiles.comp).
     const uint32_t tiles_x = (fb_w + shared::k_splat_tile - 1) / shared::k_splat_tile;
     const uint32_t tiles_y = (fb_h + shared::k_splat_tile - 1) / shared::k_splat_tile;
     const SceneHandles sh = env.h;
     struct TileData {
-        BufferHandle frame, tiles;
+        BufferHandle tiles;
         ImageHandle position;
     };
     BufferHandle tiles;
@@ -139,22 +139,18 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         const TileData& t = g.add_pass<TileData>(
             prefixed_pass(options, "lgh-splat-tiles"),
             [&](graph::Builder& b, TileData& d) {
-                d.frame = b.read(sh.frame, Access::storage_read_compute);
                 d.position = b.read(gb.position, Access::storage_read_compute);
                 d.tiles = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.tiles"),
-                                                  {VkDeviceSize(tiles_x) * tiles_y * 8}),
+                                                  {VkDeviceSize(tiles_x) * tiles_y * sizeof(shared::SplatTile)}),
                                   Access::storage_write_compute);
             },
             [tiles_pipe, fb_w, fb_h, tiles_x, tiles_y](graph::PassContext& pc, const TileData& d) {
                 vk::Cmd& cmd = pc.cmd();
                 cmd.bind(*tiles_pipe);
-                cmd.bindings(vk::Bindings()
-                                 .buffer(0, pc.buffer(d.frame))
-                                 .storage_image(1, pc.view(d.position))
-                                 .buffer(2, pc.buffer(d.tiles)));
+                cmd.bindings(vk::Bindings().storage_image(0, pc.view(d.position)).buffer(1, pc.buffer(d.tiles)));
                 struct { uint32_t width, height, tiles_x, tiles_y; } push{fb_w, fb_h, tiles_x, tiles_y};
                 cmd.push(push);
-                cmd.dispatch((fb_w + 63) / 64, tiles_y);   // 64 pixel columns = 8 tiles per workgroup
+                cmd.dispatch((fb_w + 63) / 64, tiles_y);   // 64 pixel columns of one tile row per workgroup
             });
         tiles = t.tiles;
     }

@@ -3,7 +3,7 @@
 // blended, unshadowed contribution at the pixel's G-buffer receiver into an additive RGBA32F target. The draw
 // counts come from the LGH header on the GPU (pass lgh-splat-args: one indirect, non-instanced draw; a second one
 // for the raw VPLs when lgh.min_level = 0), each light's screen quad from pass lgh-splat-quads, shrunk to the
-// tiles whose receivers' depth range (pass lgh-splat-tiles) meets its support.
+// tiles whose receivers' bounding box (pass lgh-splat-tiles) comes within its support.
 #pragma once
 #include <string>
 
@@ -42,7 +42,7 @@ struct SplatOptions {
     // space, supports that hold the eye). The same image (only B = 0 fragments are skipped), fewer rasterised
     // fragments (with `count`, the rasterised count is that of the two draws).
     bool far_cull = false;
-    // Pass lgh-splat-tiles finds the depth range of the receivers in each 8x8-pixel tile, and each bounded quad
+    // Pass lgh-splat-tiles finds the bounding box of the receivers in each 4x4-pixel tile, and each bounded quad
     // shrinks to the tiles that can hold a receiver inside its support (shared/lgh_splat.h): the same image, fewer
     // rasterised fragments (setting lgh.tile_cull; off for comparisons).
     bool tile_cull = true;

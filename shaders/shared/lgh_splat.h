@@ -140,16 +140,25 @@ GRID_FN float splat_far_depth(mat4 view_proj, vec3 centre, float support) {
 }
 
 // Tile culling of the splat's quads (pass lgh-splat-tiles, then lgh-splat-quads). Per k_splat_tile² pixels of
-// the splat's image, the least and greatest NDC depth of the receivers there (x > y: no receiver). A receiver
-// inside a light's support sphere has its depth within the sphere's [near_z, far_z] (perspective depth grows with
-// the view distance), so a tile whose depth range misses that interval holds only receivers outside the support
-// (B = 0) and the quad need not cover it. The margin covers the rounding of the two projections.
+// the splat's image, the bounding box of the receivers there (world space; lo > hi: no receiver). A light adds
+// nothing to a receiver at distance >= its support (B = 0), so a quad need not cover a tile whose box lies that
+// far from the light's centre. The margin covers the rounding of the distances.
 GRID_CONST uint k_splat_tile = 4u;
 GRID_CONST uint k_splat_tile_max = 256u;   // a quad over more tiles than this is kept whole (bounded work per light)
 GRID_CONST float k_splat_tile_margin = 1e-5f;
 
-GRID_FN bool splat_tile_overlaps(vec2 tile, float near_z, float far_z) {
-    return tile.x <= tile.y && tile.y >= near_z - k_splat_tile_margin && tile.x <= far_z + k_splat_tile_margin;
+struct SplatTile {
+    vec4 lo;   // xyz: least receiver coordinates
+    vec4 hi;   // xyz: greatest
+};
+
+GRID_FN bool splat_tile_reaches(SplatTile t, vec3 centre, float support) {
+    vec3 lo = vec3(t.lo.x, t.lo.y, t.lo.z), hi = vec3(t.hi.x, t.hi.y, t.hi.z);
+    if (lo.x > hi.x) return false;
+    vec3 q = clamp(centre, lo, hi);
+    vec3 d = q - centre;
+    float limit = support * (1.0f + k_splat_tile_margin);
+    return dot(d, d) < limit * limit;
 }
 
 // ---------------------------------------------------------------------------------------------------

@@ -1,5 +1,5 @@
 // Included by quads.comp and quads_tiles.comp (SPLAT_TILE_CULL: cull and shrink the quads against
-// lgh-splat-tiles' depth ranges, shared/lgh_splat.h).
+// lgh-splat-tiles' receiver boxes, shared/lgh_splat.h).
 #include "include/scene.glsl"
 #include "shared/dispatch.glsl"
 #include "shared/lgh_splat.h"
@@ -14,7 +14,7 @@ layout(set = 0, binding = 3, scalar) readonly buffer VplBuf { Vpl vpls[]; };
 layout(set = 0, binding = 4, std430) readonly buffer CountBuf { uint vpl_count; uint overflow; } count;
 layout(set = 0, binding = 5, scalar) writeonly buffer QuadBuf { SplatQuad quads[]; };
 #ifdef SPLAT_TILE_CULL
-layout(set = 0, binding = 6, std430) readonly buffer TileBuf { vec2 tiles[]; };
+layout(set = 0, binding = 6, std430) readonly buffer TileBuf { SplatTile tiles[]; };
 #endif
 layout(push_constant) uniform Push {
     float alpha; uint min_level; uint capacity;   // capacity: quads the buffer holds
@@ -23,9 +23,9 @@ layout(push_constant) uniform Push {
 } pc;
 
 #ifdef SPLAT_TILE_CULL
-// The rectangle shrunk to the tiles whose receivers' depths meet [near_z, far_z] (empty when none does); kept
-// as it is when it covers more than k_splat_tile_max tiles.
-vec4 cull_to_tiles(vec4 rect, float near_z, float far_z) {
+// The rectangle shrunk to the tiles whose receivers' box comes within the support of the centre (empty when
+// none does); kept as it is when it covers more than k_splat_tile_max tiles.
+vec4 cull_to_tiles(vec4 rect, vec3 centre, float support) {
     vec2 fb = vec2(pc.fb_w, pc.fb_h);
     ivec2 grid = ivec2(pc.tiles_x, pc.tiles_y);
     ivec2 lo = clamp(ivec2(floor((rect.xy * 0.5 + 0.5) * fb)) / int(k_splat_tile), ivec2(0), grid - 1);
@@ -35,7 +35,7 @@ vec4 cull_to_tiles(vec4 rect, float near_z, float far_z) {
     ivec2 keep_lo = grid, keep_hi = ivec2(-1);
     for (int ty = lo.y; ty <= hi.y; ++ty)
         for (int tx = lo.x; tx <= hi.x; ++tx)
-            if (splat_tile_overlaps(tiles[ty * grid.x + tx], near_z, far_z)) {
+            if (splat_tile_reaches(tiles[ty * grid.x + tx], centre, support)) {
                 keep_lo = min(keep_lo, ivec2(tx, ty));
                 keep_hi = max(keep_hi, ivec2(tx, ty));
             }
@@ -97,7 +97,7 @@ void main() {
     // Tile culling: the quad keeps only the tiles that can hold a receiver inside the support (not for full-screen
     // quads: the eye inside the sphere, or the top level).
 #ifdef SPLAT_TILE_CULL
-    if (q.bounded != 0u && !full && rect.x <= rect.z) rect = cull_to_tiles(rect, q.near_z, q.far_z);
+    if (q.bounded != 0u && !full && rect.x <= rect.z) rect = cull_to_tiles(rect, centre, support);
 #endif
     q.rect = rect;
     quads[i] = q;
