@@ -167,20 +167,15 @@ rt::Result<Compensation> cpu_bias_compensation(const FrameSnapshot& snap, const 
             float* o = out.radiance.pixel(x, y);
             float* r = out.removed.pixel(x, y);
             o[3] = r[3] = 1.0f;
-            const float* pos = g.position.pixel(x, y);
-            if (pos[3] <= 0.0f || gth.max_depth == 0 || opt.spp == 0) continue;
-            const glm::vec3 p(pos[0], pos[1], pos[2]);
-            const float* nn = g.normal.pixel(x, y);
-            const glm::vec3 n(nn[0], nn[1], nn[2]);
-            const float* aa = g.albedo.pixel(x, y);
-            const glm::vec3 albedo(aa[0], aa[1], aa[2]);
+            const GBufferReceiver rc = gbuffer_receiver(g, x, y);
+            if (!rc.valid || gth.max_depth == 0 || opt.spp == 0) continue;
             const uint32_t pixel = uint32_t(y) * uint32_t(w) + uint32_t(x);
             glm::vec3 sum(0.0f);
             float removed_sum = 0.0f;
             for (uint32_t s = 0; s < opt.spp; ++s) {
                 shared::RngStream rng = shared::rng_stream(shared::hash4(opt.seed, k_stream_tag, pixel, s));
                 float removed = 0.0f;
-                const glm::vec3 c = gth.path(p, n, albedo, rng, &removed, row_gathers, row_rays);
+                const glm::vec3 c = gth.path(rc.position, rc.normal, rc.albedo, rng, &removed, row_gathers, row_rays);
                 if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) sum += c;
                 removed_sum += removed;
             }

@@ -21,15 +21,11 @@ rt::Image cpu_direct(const FrameSnapshot& snap, const GBufferImages& g, const Ra
     tbb::parallel_for(0, h, [&](int y) {
         rt::set_flush_denormals_on_this_thread();
         for (int x = 0; x < w; ++x) {
-            const float* pos = g.position.pixel(x, y);
             float* o = out.pixel(x, y);
             o[3] = 1.0f;
-            if (pos[3] <= 0.0f) continue;
-            const glm::vec3 p(pos[0], pos[1], pos[2]);
-            const float* nn = g.normal.pixel(x, y);
-            const glm::vec3 n(nn[0], nn[1], nn[2]);
-            const float* aa = g.albedo.pixel(x, y);
-            const glm::vec3 albedo(aa[0], aa[1], aa[2]);
+            const GBufferReceiver rc = gbuffer_receiver(g, x, y);
+            if (!rc.valid) continue;
+            const glm::vec3 p = rc.position, n = rc.normal, albedo = rc.albedo;
             const uint32_t pixel = uint32_t(y) * uint32_t(w) + uint32_t(x);
             glm::vec3 sum(0.0f);
             for (uint32_t li = 0; li < snap.lights.size(); ++li) {

@@ -22,6 +22,19 @@ struct GBufferImages {
     rt::Image position, normal, albedo, emission, motion;
 };
 
+// The receiver at pixel (x, y) as the stages after the G-buffer read it; `valid` = the pixel shows geometry.
+struct GBufferReceiver {
+    bool valid = false;
+    glm::vec3 position{0.0f}, normal{0.0f}, albedo{0.0f};
+};
+inline GBufferReceiver gbuffer_receiver(const GBufferImages& g, int x, int y) {
+    const float* p = g.position.pixel(x, y);
+    if (!(p[3] > 0.0f)) return {};
+    const float* n = g.normal.pixel(x, y);
+    const float* a = g.albedo.pixel(x, y);
+    return {true, glm::vec3(p[0], p[1], p[2]), glm::vec3(n[0], n[1], n[2]), glm::vec3(a[0], a[1], a[2])};
+}
+
 // Stage outputs of the GPU path fed to the mirror instead of computing them (each may be empty).
 struct StageInputs {
     const GBufferImages* gbuffer = nullptr;

@@ -76,13 +76,9 @@ rt::Image cpu_ir(const FrameSnapshot& snap, const GBufferImages& g, const std::v
         for (int x = 0; x < w; ++x) {
             float* o = out.pixel(x, y);
             o[3] = 1.0f;
-            const float* pos = g.position.pixel(x, y);
-            if (pos[3] <= 0.0f) continue;
-            const glm::vec3 p(pos[0], pos[1], pos[2]);
-            const float* nn = g.normal.pixel(x, y);
-            const glm::vec3 n(nn[0], nn[1], nn[2]);
-            const float* aa = g.albedo.pixel(x, y);
-            const glm::vec3 albedo(aa[0], aa[1], aa[2]);
+            const GBufferReceiver rc = gbuffer_receiver(g, x, y);
+            if (!rc.valid) continue;
+            const glm::vec3 p = rc.position, n = rc.normal, albedo = rc.albedo;
             glm::vec3 sum(0.0f);
             for (const shared::Vpl& v : vpls) {
                 const glm::vec3 c = shared::vpl_contribution(v, p, n, albedo, eps2);
