@@ -19,7 +19,7 @@ layout(set = 0, binding = 6, std430) readonly buffer TileBuf { SplatTile tiles[]
 layout(push_constant) uniform Push {
     float alpha; uint min_level; uint capacity;   // capacity: quads the buffer holds
     uint interleave; uint width; uint height; uint tile_w; uint tile_h;
-    uint fb_w; uint fb_h; uint tiles_x; uint tiles_y;   // the splat's image and its depth tiles
+    uint fb_w; uint fb_h; uint tiles_x; uint tiles_y;   // the splat's image and its receiver tiles
 } pc;
 
 #ifdef SPLAT_TILE_CULL
