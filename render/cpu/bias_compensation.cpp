@@ -95,11 +95,12 @@ struct Gatherer {
     glm::vec3 path(glm::vec3 x, glm::vec3 n, glm::vec3 albedo, shared::RngStream& rng, float* removed,
                    uint64_t& gathers, uint64_t& ray_count) const {
         glm::vec3 radiance(0.0f), throughput = albedo;   // cosine sampling: (ρ/π)·cosθ / (cosθ/π) = ρ
+        glm::vec3 offset_normal = n;   // the G-buffer holds no geometric normal: the pixel's offset uses its normal
         *removed = 0.0f;
         for (uint32_t k = 1; k <= max_depth; ++k) {
             const float u0 = shared::rng_next(rng), u1 = shared::rng_next(rng);
             const glm::vec3 dir = shared::to_world(shared::sample_cosine_hemisphere(glm::vec2(u0, u1)), n);
-            const glm::vec3 origin = shared::offset_ray_origin(x, n, dir, snap.ray_epsilon);
+            const glm::vec3 origin = shared::offset_ray_origin(x, offset_normal, dir, snap.ray_epsilon);
             ++ray_count;
             const shared::Hit h = rays.intersect(shared::make_ray(origin, 0.0f, dir, 3.0e38f));
             if (h.prim == shared::k_no_hit) break;
@@ -117,6 +118,7 @@ struct Gatherer {
             if (!(throughput.x + throughput.y + throughput.z > 0.0f)) break;
             x = s.position;
             n = s.normal;
+            offset_normal = s.geo_normal;
         }
         return radiance;
     }
