@@ -61,31 +61,25 @@ struct Gatherer {
             if (!(p > 0.0)) continue;
             const glm::vec3 c = shared::vpl_contribution(v, s.position, s.normal, albedo, eps2);
             if (!(c.x + c.y + c.z > 0.0f)) continue;
-            const glm::vec3 to_vpl = v.position - s.position;
-            const float d = glm::length(to_vpl);
-            const glm::vec3 dir = to_vpl / d;
-            const glm::vec3 origin = shared::offset_ray_origin(s.position, s.geo_normal, dir, snap.ray_epsilon);
             ++ray_count;
-            if (rays.occluded(shared::make_ray(origin, 0.0f, dir, d - 2.0f * snap.ray_epsilon))) continue;
+            if (rays.occluded(shared::point_shadow_ray(s.position, s.geo_normal, v.position, snap.ray_epsilon))) continue;
             sum += c * float(1.0 / (p * opt.vpl_samples));
         }
         return sum;
     }
 
-    // The direct light at y of the lights in `ls`, one next-event sample each (as the path tracer).
-    glm::vec3 direct(const std::vector<uint32_t>& ls, const shared::Surface& s, glm::vec3 albedo,
+    // The direct light at y of the lights `light_indices`, one next-event sample each (as the path tracer).
+    glm::vec3 direct(const std::vector<uint32_t>& light_indices, const shared::Surface& s, glm::vec3 albedo,
                      shared::RngStream& rng, uint64_t& ray_count) const {
         glm::vec3 sum(0.0f);
-        for (uint32_t li : ls) {
+        for (uint32_t li : light_indices) {
             const float u0 = shared::rng_next(rng), u1 = shared::rng_next(rng);
-            const shared::LightSample ls_ = shared::sample_light(snap.lights[li], s.position, s.normal, albedo,
-                                                                 glm::vec2(u0, u1), 1.0f);
-            if (!(shared::luminance(ls_.contribution) > 0.0f)) continue;
-            const glm::vec3 o = shared::offset_ray_origin(s.position, s.geo_normal, ls_.direction, snap.ray_epsilon);
-            const float tmax = ls_.distance >= shared::k_infinite_distance ? shared::k_infinite_distance
-                                                                          : ls_.distance - snap.ray_epsilon;
+            const shared::LightSample ls = shared::sample_light(snap.lights[li], s.position, s.normal, albedo,
+                                                                glm::vec2(u0, u1), 1.0f);
+            if (!(shared::luminance(ls.contribution) > 0.0f)) continue;
             ++ray_count;
-            if (!rays.occluded(shared::make_ray(o, 0.0f, ls_.direction, tmax))) sum += ls_.contribution;
+            if (!rays.occluded(shared::light_shadow_ray(ls, s.position, s.geo_normal, snap.ray_epsilon)))
+                sum += ls.contribution;
         }
         return sum;
     }

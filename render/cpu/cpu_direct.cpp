@@ -39,10 +39,7 @@ rt::Image cpu_direct(const FrameSnapshot& snap, const GBufferImages& g, const Ra
                     if (!(shared::luminance(ls.contribution) > 0.0f)) continue;
                     float visible = 1.0f;
                     if (shadows) {
-                        const glm::vec3 origin = shared::offset_ray_origin(p, n, ls.direction, snap.ray_epsilon);
-                        const float tmax = ls.distance >= shared::k_infinite_distance ? shared::k_infinite_distance
-                                                                                     : ls.distance - snap.ray_epsilon;
-                        visible = rays->occluded(shared::make_ray(origin, 0.0f, ls.direction, tmax)) ? 0.0f : 1.0f;
+                        visible = rays->occluded(shared::light_shadow_ray(ls, p, n, snap.ray_epsilon)) ? 0.0f : 1.0f;
                     }
                     sum += ls.contribution * visible;
                 }

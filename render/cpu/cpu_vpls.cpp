@@ -83,13 +83,8 @@ rt::Image cpu_ir(const FrameSnapshot& snap, const GBufferImages& g, const std::v
             for (const shared::Vpl& v : vpls) {
                 const glm::vec3 c = shared::vpl_contribution(v, p, n, albedo, eps2);
                 if (c.x + c.y + c.z <= 0.0f) continue;
-                if (visibility && rays) {
-                    const glm::vec3 to_vpl = v.position - p;
-                    const float d = glm::length(to_vpl);
-                    const glm::vec3 dir = to_vpl / d;
-                    const glm::vec3 origin = shared::offset_ray_origin(p, n, dir, snap.ray_epsilon);
-                    if (rays->occluded(shared::make_ray(origin, 0.0f, dir, d - 2.0f * snap.ray_epsilon))) continue;
-                }
+                if (visibility && rays && rays->occluded(shared::point_shadow_ray(p, n, v.position, snap.ray_epsilon)))
+                    continue;
                 sum += c;
             }
             o[0] = sum.x;

@@ -136,10 +136,7 @@ TerrainReference reference_terrain_gi(const FrameSnapshot& snap, const GBufferIm
                         const shared::LightSample ls =
                             shared::sample_light(snap.lights[li], surf.position, surf.normal, a, glm::vec2(v1, v2), 1.0f);
                         if (!(ls.contribution.x + ls.contribution.y + ls.contribution.z > 0.0f)) continue;
-                        const glm::vec3 lo = shared::offset_ray_origin(surf.position, surf.normal, ls.direction, eps);
-                        const float tmax = ls.distance >= shared::k_infinite_distance ? shared::k_infinite_distance
-                                                                                     : ls.distance - eps;
-                        if (!rays.occluded(shared::make_ray(lo, 0.0f, ls.direction, tmax))) l += ls.contribution;
+                        if (!rays.occluded(shared::light_shadow_ray(ls, surf.position, surf.normal, eps))) l += ls.contribution;
                     }
                     ind += glm::dvec3(beta * l);
                     pos = surf.position;

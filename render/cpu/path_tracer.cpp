@@ -37,10 +37,8 @@ glm::vec3 trace_path(const FrameSnapshot& snap, const RayScene& rays, const Path
             const float u0 = shared::rng_next(rng), u1 = shared::rng_next(rng);
             const shared::LightSample ls = shared::sample_light(l, surf.position, surf.normal, albedo, glm::vec2(u0, u1), 1.0f);
             if (!(shared::luminance(ls.contribution) > 0.0f)) continue;
-            const glm::vec3 o = shared::offset_ray_origin(surf.position, surf.geo_normal, ls.direction, snap.ray_epsilon);
-            const float tmax = ls.distance >= shared::k_infinite_distance ? shared::k_infinite_distance
-                                                                         : ls.distance - snap.ray_epsilon;
-            if (!rays.occluded(shared::make_ray(o, 0.0f, ls.direction, tmax))) radiance += throughput * ls.contribution;
+            if (!rays.occluded(shared::light_shadow_ray(ls, surf.position, surf.geo_normal, snap.ray_epsilon)))
+                radiance += throughput * ls.contribution;
         }
         // Bounce: cosine sampling of a Lambertian surface multiplies the throughput by its albedo.
         throughput *= albedo;

@@ -53,11 +53,10 @@ void main() {
             if (luminance(s.contribution) > 0.0) {
                 float visible = 1.0;
                 if (k_shadows) {
-                    vec3 o = offset_ray_origin(x, n, s.direction, frame.ray_epsilon);
-                    float tmax = s.distance >= k_infinite_distance ? k_infinite_distance : s.distance - frame.ray_epsilon;
-                    Hit h = bvh_any_hit(make_ray(o, 0.0, s.direction, tmax));
+                    Ray r = light_shadow_ray(s, x, n, frame.ray_epsilon);
+                    Hit h = bvh_any_hit(r);
                     if ((h.status & k_hit_status_bound) != 0u) atomicAdd(counters.bound_hits, 1u);
-                    visible = h.t < tmax ? 0.0 : 1.0;
+                    visible = h.t < r.tmax ? 0.0 : 1.0;
                 }
                 sum += s.contribution * visible;
             }

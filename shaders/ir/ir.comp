@@ -42,13 +42,10 @@ void main() {
             vec3 c = vpl_contribution(v, x, n, albedo, pc.eps2);
             if (c.x + c.y + c.z <= 0.0) continue;
             if (k_visibility) {
-                vec3 to_vpl = v.position - x;
-                float d = length(to_vpl);
-                vec3 dir = to_vpl / d;
-                vec3 o = offset_ray_origin(x, n, dir, frame.ray_epsilon);
-                Hit h = bvh_any_hit(make_ray(o, 0.0, dir, d - 2.0 * frame.ray_epsilon));
+                Ray r = point_shadow_ray(x, n, v.position, frame.ray_epsilon);
+                Hit h = bvh_any_hit(r);
                 if ((h.status & k_hit_status_bound) != 0u) atomicAdd(counters.bound_hits, 1u);
-                if (h.t < d - 2.0 * frame.ray_epsilon) continue;
+                if (h.t < r.tmax) continue;
             }
             sum += c;
         }

@@ -5,6 +5,7 @@
 #define GRID_SHARED_LIGHTS_H
 #include "lang.h"
 #include "random.h"
+#include "ray.h"
 #include "scene_types.h"
 
 GRID_SHARED_BEGIN
@@ -95,6 +96,21 @@ GRID_FN vec2 stratified_sample(uint i, uint n, uint key) {
 // Shadow-ray origin: the surface point pushed off the surface along the normal, on the light's side.
 GRID_FN vec3 offset_ray_origin(vec3 x, vec3 n, vec3 dir, float epsilon) {
     return x + (dot(n, dir) >= 0.0f ? n : -n) * epsilon;
+}
+
+// The shadow ray of light sample s taken at x (n: the normal the origin moves off along): from just off the
+// surface to just short of the sampled point, or without end for a directional light.
+GRID_FN Ray light_shadow_ray(LightSample s, vec3 x, vec3 n, float epsilon) {
+    float tmax = s.distance >= k_infinite_distance ? k_infinite_distance : s.distance - epsilon;
+    return make_ray(offset_ray_origin(x, n, s.direction, epsilon), 0.0f, s.direction, tmax);
+}
+
+// The shadow ray from x toward the point y (a VPL): from just off the surface at x to 2 epsilon short of y.
+GRID_FN Ray point_shadow_ray(vec3 x, vec3 n, vec3 y, float epsilon) {
+    vec3 to_y = y - x;
+    float d = length(to_y);
+    vec3 dir = to_y / d;
+    return make_ray(offset_ray_origin(x, n, dir, epsilon), 0.0f, dir, d - 2.0f * epsilon);
 }
 
 GRID_SHARED_END
