@@ -126,9 +126,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
         });
 
     // The receivers' bounding box per tile of the splat's image (shaders/splat/tiles.comp).
-    const uint32_t tiles_x = (fb_w + shared::k_splat_tile - 1) / shared::k_splat_tile;
-    const uint32_t tiles_y = (fb_h + shared::k_splat_tile - 1) / shared::k_splat_tile;
-    const SceneHandles sh = env.h;
+    const glm::uvec2 tile_grid = shared::splat_tile_grid(glm::uvec2(fb_w, fb_h));
     struct TileData {
         BufferHandle tiles;
         ImageHandle position;
@@ -141,16 +139,14 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
             [&](graph::Builder& b, TileData& d) {
                 d.position = b.read(gb.position, Access::storage_read_compute);
                 d.tiles = b.write(b.create_buffer(prefixed_resource(options, "lgh.splat.tiles"),
-                                                  {VkDeviceSize(tiles_x) * tiles_y * sizeof(shared::SplatTile)}),
+                                                  {VkDeviceSize(tile_grid.x) * tile_grid.y * sizeof(shared::SplatTile)}),
                                   Access::storage_write_compute);
             },
-            [tiles_pipe, fb_w, fb_h, tiles_x, tiles_y](graph::PassContext& pc, const TileData& d) {
+            [tiles_pipe, fb_w, tile_grid](graph::PassContext& pc, const TileData& d) {
                 vk::Cmd& cmd = pc.cmd();
                 cmd.bind(*tiles_pipe);
                 cmd.bindings(vk::Bindings().storage_image(0, pc.view(d.position)).buffer(1, pc.buffer(d.tiles)));
-                struct { uint32_t width, height, tiles_x, tiles_y; } push{fb_w, fb_h, tiles_x, tiles_y};
-                cmd.push(push);
-                cmd.dispatch((fb_w + 63) / 64, tiles_y);   // 64 pixel columns of one tile row per workgroup
+                cmd.dispatch((fb_w + 63) / 64, tile_grid.y);   // 64 pixel columns of one tile row per workgroup
             });
         tiles = t.tiles;
     }
@@ -159,6 +155,7 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
     struct QuadData {
         BufferHandle frame, header, lights, vpls, count, tiles, quads, vpl_quads;
     };
+    const SceneHandles sh = env.h;
     const bool raw = options.min_level == 0;
     const QuadData& q = g.add_pass<QuadData>(
         prefixed_pass(options, "lgh-splat-quads"),
@@ -178,15 +175,13 @@ rt::Result<SplatOutputs> add_lgh_splat(graph::FrameGraph& g, PassEnv& env, const
                                                       {quad * std::max(vpl_capacity, 1u)}),
                                       Access::storage_write_compute);
         },
-        [quad_pipe, vpl_quad_pipe, options, il, light_capacity, vpl_capacity, fb_w, fb_h, tiles_x,
-         tiles_y](graph::PassContext& pc, const QuadData& d) {
+        [quad_pipe, vpl_quad_pipe, options, il, light_capacity, vpl_capacity](graph::PassContext& pc,
+                                                                              const QuadData& d) {
             vk::Cmd& cmd = pc.cmd();
             struct {
                 float alpha;
                 uint32_t min_level, capacity, interleave, width, height, tile_w, tile_h;
-                uint32_t fb_w, fb_h, tiles_x, tiles_y;
-            } push{options.alpha, options.min_level, 0,      il.n, il.width, il.height, il.tile_w, il.tile_h,
-                   fb_w,          fb_h,              tiles_x, tiles_y};
+            } push{options.alpha, options.min_level, 0, il.n, il.width, il.height, il.tile_w, il.tile_h};
             auto run = [&](const vk::Pipeline& p, BufferHandle out, uint32_t capacity) {
                 cmd.bind(p);
                 vk::Bindings bd;

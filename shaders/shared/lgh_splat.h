@@ -152,6 +152,9 @@ struct SplatTile {
     vec4 hi;   // xyz: greatest
 };
 
+// Tiles across and down an image of the given size.
+GRID_FN uvec2 splat_tile_grid(uvec2 image) { return (image + uvec2(k_splat_tile - 1u)) / k_splat_tile; }
+
 GRID_FN bool splat_tile_reaches(SplatTile t, vec3 centre, float support) {
     vec3 lo = vec3(t.lo.x, t.lo.y, t.lo.z), hi = vec3(t.hi.x, t.hi.y, t.hi.z);
     if (lo.x > hi.x) return false;

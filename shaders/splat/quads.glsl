@@ -19,15 +19,16 @@ layout(set = 0, binding = 6, std430) readonly buffer TileBuf { SplatTile tiles[]
 layout(push_constant) uniform Push {
     float alpha; uint min_level; uint capacity;   // capacity: quads the buffer holds
     uint interleave; uint width; uint height; uint tile_w; uint tile_h;
-    uint fb_w; uint fb_h; uint tiles_x; uint tiles_y;   // the splat's image and its receiver tiles
 } pc;
 
 #ifdef SPLAT_TILE_CULL
 // The rectangle shrunk to the tiles whose receivers' box comes within the support of the centre (empty when
 // none does); kept as it is when it covers more than k_splat_tile_max tiles.
 vec4 cull_to_tiles(vec4 rect, vec3 centre, float support) {
-    vec2 fb = vec2(pc.fb_w, pc.fb_h);
-    ivec2 grid = ivec2(pc.tiles_x, pc.tiles_y);
+    InterleaveLayout il = InterleaveLayout(pc.interleave, pc.width, pc.height, pc.tile_w, pc.tile_h);
+    uvec2 image = uvec2(interleave_image_width(il), interleave_image_height(il));   // the splat's image
+    vec2 fb = vec2(image);
+    ivec2 grid = ivec2(splat_tile_grid(image));
     ivec2 lo = clamp(ivec2(floor((rect.xy * 0.5 + 0.5) * fb)) / int(k_splat_tile), ivec2(0), grid - 1);
     ivec2 hi = clamp(ivec2(ceil((rect.zw * 0.5 + 0.5) * fb)) / int(k_splat_tile), ivec2(0), grid - 1);
     ivec2 n = hi - lo + 1;

@@ -12,18 +12,19 @@ layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D g_position;
 layout(set = 0, binding = 1, std430) writeonly buffer TileBuf { SplatTile tiles[]; };
-layout(push_constant) uniform Push { uint width; uint height; uint tiles_x; uint tiles_y; } pc;
 
 shared vec3 s_lo[64];
 shared vec3 s_hi[64];
 
 void main() {
+    uvec2 size = uvec2(imageSize(g_position));
+    uint tiles_x = splat_tile_grid(size).x;
     uint lane = gl_LocalInvocationID.x;
     uint x = gl_WorkGroupID.x * 64u + lane;
     uint ty = gl_WorkGroupID.y;
     vec3 lo = vec3(3.0e38), hi = vec3(-3.0e38);   // no receiver
-    if (x < pc.width)
-        for (uint y = ty * k_splat_tile; y < min((ty + 1u) * k_splat_tile, pc.height); ++y) {
+    if (x < size.x)
+        for (uint y = ty * k_splat_tile; y < min((ty + 1u) * k_splat_tile, size.y); ++y) {
             vec4 p = imageLoad(g_position, ivec2(x, y));
             if (!(p.w > 0.0)) continue;
             lo = min(lo, p.xyz);
@@ -34,12 +35,12 @@ void main() {
     barrier();
     uint tiles_here = 64u / k_splat_tile;
     uint tx = gl_WorkGroupID.x * tiles_here + lane;
-    if (lane < tiles_here && tx < pc.tiles_x) {
+    if (lane < tiles_here && tx < tiles_x) {
         vec3 a = vec3(3.0e38), b = vec3(-3.0e38);
         for (uint i = 0u; i < k_splat_tile; ++i) {
             a = min(a, s_lo[lane * k_splat_tile + i]);
             b = max(b, s_hi[lane * k_splat_tile + i]);
         }
-        tiles[ty * pc.tiles_x + tx] = SplatTile(vec4(a, 0.0), vec4(b, 0.0));
+        tiles[ty * tiles_x + tx] = SplatTile(vec4(a, 0.0), vec4(b, 0.0));
     }
 }

@@ -195,9 +195,9 @@ rt::Status run_error_vs_time(const ErrorVsTimeOptions& opt) {
         req.exports = {"vpls", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo"};
         GL_TRY_ASSIGN(render::FrameOutputs o, gpu->render(snap, req));
         render::cpu::GBufferImages g;
-        g.position = o.images.at("gbuffer.position");
-        g.normal = o.images.at("gbuffer.normal");
-        g.albedo = o.images.at("gbuffer.albedo");
+        g.position = std::move(o.images.at("gbuffer.position"));
+        g.normal = std::move(o.images.at("gbuffer.normal"));
+        g.albedo = std::move(o.images.at("gbuffer.albedo"));
         render::cpu::CompensationOptions co = render::cpu::compensation_options(snap);
         co.spp = opt.compensation_spp;
         const auto t_comp = std::chrono::steady_clock::now();
