@@ -66,21 +66,15 @@ rt::Status CpuLghUpdater::rebuild(std::span<const shared::Vpl> vpls) {
         max_flux = std::max(max_flux, std::max(v.flux.x, std::max(v.flux.y, v.flux.z)));
         ++valid;
     }
-    if (valid > 0) {   // the root cube of the bounds grown by the margin
-        const vec3 ext = hi - lo;
-        const float grow = margin_ * std::max(std::max(ext.x, std::max(ext.y, ext.z)), options_.min_root_size);
-        lo -= vec3(grow);
-        hi += vec3(grow);
-    }
     const uint32_t count = uint32_t(vpls.size());
     const uint32_t max_levels =
         options_.max_levels ? std::min(options_.max_levels, shared::k_lgh_max_levels) : shared::lgh_level_count(count);
-    shared::LghHeader grid = shared::lgh_init_header(lo, hi, count, valid, max_flux, max_levels, options_.min_root_size, 1u);
-    // Exponents with room for twice the VPLs and twice the largest flux.
-    max_valid_ = std::max(2u * valid, 2u);
+    // The bounds grown by the margin, exponents with room for twice the VPLs and twice the largest flux (the GPU
+    // update's grid too).
+    const shared::LghHeader grid =
+        shared::lgh_update_header(lo, hi, count, valid, max_flux, max_levels, options_.min_root_size, margin_);
+    max_valid_ = shared::lgh_update_max_valid(valid);
     max_flux_ = 2.0f * max_flux;
-    grid.flux_exp = shared::lgh_flux_exponent(max_flux_, max_valid_);
-    grid.weight_exp = shared::lgh_weight_exponent(max_valid_);
     GL_TRY_ASSIGN(lgh_, build_lgh_cpu(vpls, options_, &grid));
 
     cell_vpls_.clear();

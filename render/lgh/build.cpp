@@ -70,6 +70,14 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
         return rt::Error{"lgh build: the VPL buffer or the count buffer handle is invalid"};
     if (params.chunk < 64 || params.chunk > 32768)
         return rt::Error{rt::str("lgh build: chunk ", params.chunk, " out of [64, 32768]")};
+    if (input.grid.mode != LghGrid::Mode::fit && params.accumulation != Accumulation::fixed64)
+        return rt::Error{"lgh build: an update or given grid needs fixed-point sums (lgh.deterministic=on)"};
+    if (input.grid.mode == LghGrid::Mode::given &&
+        (input.grid.given.levels < 1 || input.grid.given.levels > cap.max_levels))
+        return rt::Error{rt::str("lgh build: the given grid has ", input.grid.given.levels, " levels, the storage holds 1 to ",
+                                 cap.max_levels)};
+    if (!(input.grid.margin >= 0.0f && input.grid.margin <= 16.0f))
+        return rt::Error{rt::str("lgh build: grid margin ", input.grid.margin, " (0 .. 16)")};
     const uint32_t max_bins = sort_max_bins(env.ctx.info().limits.maxComputeSharedMemorySize);
     GL_TRY_ASSIGN(const Pipelines pl, fetch_pipelines(env.pipelines, params.accumulation, max_bins));
 
@@ -103,7 +111,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
             const VkDeviceAddress vpls = r.address(pc.buffer(d.vpls)) + input.vpl_offset;
             const VkDeviceAddress count = r.address(pc.buffer(same_count ? d.vpls : d.count)) + input.count_offset;
             const VkDeviceAddress scratch = r.address(pc.buffer(d.scratch));
-            record_bounds(r, pl, plan, vpls, count, scratch, params);
+            record_bounds(r, pl, plan, vpls, count, scratch, params, &input.grid);
             r.fill(pc.buffer(d.args), 0, k_args_bytes, 0);
         });
     h.header = bd.header;

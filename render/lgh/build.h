@@ -32,6 +32,18 @@ struct LghEnv {
     passes::PipelineCache& pipelines;
 };
 
+// The grid a build lays over its VPLs. fit: the root cube of their bounds, L and exponents from their count
+// and flux (shared::lgh_init_header). update: the grid a dynamic update keeps (shared::lgh_update_header; bounds
+// grown by `margin`, exponent headroom; fixed point only). given: the root cube of given.bounds_lo/hi with
+// given.levels levels (at most the storage's) and given's exponents and largest flux — a fresh build on the grid of
+// an earlier (e.g. updated) hierarchy, to compare with it.
+struct LghGrid {
+    enum class Mode { fit, update, given };
+    Mode mode = Mode::fit;
+    float margin = 0.25f;
+    shared::LghHeader given{};
+};
+
 // The VPLs (L1's output): shared::Vpl[capacity] at vpl_offset bytes of `vpls`, and a uint count word at
 // count_offset bytes of `count` (which may be the same buffer). Only the first min(count, capacity) slots are
 // read; VPLs with a non-finite position or a non-finite or negative flux are ignored (header.invalid_vpls).
@@ -45,6 +57,7 @@ struct LghInput {
     // frame (the many-light one, render/passes/many_lights.h) uses "many-". Its resources take the storage's
     // name prefix (LghStorage::set_name_prefix).
     std::string pass_prefix;
+    LghGrid grid;
 };
 
 // Adds the build passes; they write the persistent storage (imported). The header is exported so the host

@@ -7,6 +7,7 @@
 #include "render/vk/cmd.h"
 #include "render/vk/context.h"
 #include "render/vk/pipeline.h"
+#include "render/lgh/build.h"
 #include "shared/lgh.h"
 
 namespace render::lgh {
@@ -17,7 +18,17 @@ uint32_t div_up(uint64_t a, uint64_t b) { return uint32_t((a + b - 1) / b); }
 
 // Push-constant blocks (scalar layout: 64-bit addresses first, then 32-bit values).
 struct BoundsPush { uint64_t vpls, count, partials; uint32_t capacity, per_thread; };
-struct ParamsPush { uint64_t count, partials; uint32_t capacity, groups, max_levels; float min_root_size; uint32_t fixed_point; };
+struct ParamsPush {
+    uint64_t count, partials;
+    uint32_t capacity, groups, max_levels;
+    float min_root_size;
+    uint32_t fixed_point, grid_mode;
+    float margin;
+    glm::vec3 grid_lo, grid_hi;
+    uint32_t grid_levels;
+    int32_t grid_flux_exp, grid_weight_exp;
+    float grid_max_flux;
+};
 struct KeysPush { uint64_t vpls, keys, vals, bits; uint32_t capacity, sentinel; };
 struct SortCountPush { uint64_t keys, counts; uint32_t n, tile, tiles, shift, bins; };
 struct SortScatterPush { uint64_t keys_in, vals_in, offsets, keys_out, vals_out; uint32_t n, tile, tiles, shift, bins, identity; };
@@ -226,6 +237,11 @@ void Recorder::fill(VkBuffer b, VkDeviceSize offset, VkDeviceSize size, uint32_t
     cmd_.fill_buffer(b, value, offset, size);
 }
 
+void Recorder::copy(VkBuffer src, VkDeviceSize src_offset, VkBuffer dst, VkDeviceSize dst_offset, VkDeviceSize size) {
+    const VkBufferCopy region{src_offset, dst_offset, size};
+    vkCmdCopyBuffer(cmd_.handle(), src, dst, 1, &region);
+}
+
 void Recorder::scan(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress dst, uint64_t n, VkDeviceAddress scratch,
                     bool popcount) {
     const uint64_t blocks = std::max<uint64_t>((n + k_scan_block - 1) / k_scan_block, 1);
@@ -243,13 +259,26 @@ void Recorder::scan(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress ds
 // --- passes
 
 void record_bounds(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkDeviceAddress count,
-                   VkDeviceAddress scratch, const LghParams& params) {
+                   VkDeviceAddress scratch, const LghParams& params, const LghGrid* grid) {
     const VkDeviceAddress partials = scratch + plan.scratch.partials;
     r.use(pl.bounds, BoundsPush{vpls, count, partials, plan.capacity, k_bounds_per_thread});
     r.groups(plan.bounds_groups);
     r.barrier();
-    r.use(pl.params, ParamsPush{count, partials, plan.capacity, plan.bounds_groups, plan.max_levels,
-                                params.min_root_size, plan.fixed ? 1u : 0u});
+    ParamsPush push{count, partials, plan.capacity, plan.bounds_groups, plan.max_levels, params.min_root_size,
+                    plan.fixed ? 1u : 0u, 0u, 0.0f, glm::vec3(0.0f), glm::vec3(0.0f), 1u, 0, 0, 0.0f};
+    if (grid && grid->mode == LghGrid::Mode::update) {
+        push.grid_mode = 1;
+        push.margin = grid->margin;
+    } else if (grid && grid->mode == LghGrid::Mode::given) {
+        push.grid_mode = 2;
+        push.grid_lo = grid->given.bounds_lo;
+        push.grid_hi = grid->given.bounds_hi;
+        push.grid_levels = grid->given.levels;
+        push.grid_flux_exp = grid->given.flux_exp;
+        push.grid_weight_exp = grid->given.weight_exp;
+        push.grid_max_flux = grid->given.max_flux;
+    }
+    r.use(pl.params, push);
     r.groups(1);
     r.barrier();
 }
@@ -295,22 +324,28 @@ void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAd
         r.linear(plan.capacity);
     }
     r.barrier();
-    for (uint32_t l = 1; l <= plan.max_levels; ++l) {
-        r.use(pl.dilate, DilatePush{bits, l});
-        r.linear(plan.level_words[l - 1]);
-        r.barrier();
-    }
-    r.scan(pl, bits, ranks, uint64_t(plan.bitmap.total_words) + 1, scratch + s.bits_scan, true);
-    r.use(pl.finalize, FinalizePush{ranks, args, plan.vertices, plan.max_groups_x});
-    r.groups(1);
-    r.barrier();
+    record_vertex_layout(r, pl, plan, scratch + s.bits_scan, args, bits, ranks, keys);
     if (gather) {
         r.scan(pl, scratch + s.run_flags, scratch + s.run_flags, uint64_t(plan.capacity) + 1, scratch + s.run_flags_scan,
                false);
         r.use(pl.runs, RunsPush{scratch + plan.sorted_keys, scratch + s.run_flags, scratch + s.runs,
                                 scratch + s.class_first, plan.capacity, plan.sentinel});
         r.linear(plan.capacity);
+        r.barrier();
     }
+}
+
+void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
+                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys) {
+    for (uint32_t l = 1; l <= plan.max_levels; ++l) {
+        r.use(pl.dilate, DilatePush{bits, l});
+        r.linear(plan.level_words[l - 1]);
+        r.barrier();
+    }
+    r.scan(pl, bits, ranks, uint64_t(plan.bitmap.total_words) + 1, scan_scratch, true);
+    r.use(pl.finalize, FinalizePush{ranks, args, plan.vertices, plan.max_groups_x});
+    r.groups(1);
+    r.barrier();
     const uint32_t vertex_words = plan.bitmap.total_words - plan.bitmap.cell_words;
     r.use(pl.enumerate, EnumeratePush{bits, ranks, keys, vertex_words, plan.vertices});
     r.linear(vertex_words);

@@ -83,6 +83,7 @@ public:
     void indirect(VkBuffer args, uint32_t slot);
     void barrier();
     void fill(VkBuffer b, VkDeviceSize offset, VkDeviceSize size, uint32_t value);
+    void copy(VkBuffer src, VkDeviceSize src_offset, VkBuffer dst, VkDeviceSize dst_offset, VkDeviceSize size);
     // Exclusive prefix sum of n uints (popcounts of bitmap words with `popcount`), src may equal dst; scratch
     // holds scan_scratch_bytes(n). Ends with a barrier.
     void scan(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress dst, uint64_t n, VkDeviceAddress scratch,
@@ -95,12 +96,20 @@ private:
     VkBuffer header_;
 };
 
+struct LghGrid;
+// grid: how the header's grid is chosen (nullptr: fitted to the VPLs).
 void record_bounds(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkDeviceAddress count,
-                   VkDeviceAddress scratch, const LghParams& params);
+                   VkDeviceAddress scratch, const LghParams& params, const LghGrid* grid = nullptr);
 void record_sort(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkDeviceAddress scratch);
 void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkBuffer scratch_buffer,
                   VkDeviceAddress scratch, VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks,
                   VkDeviceAddress keys, bool gather);
+// The vertex occupancy of every level dilated from the level-1 cell bits, the ranks, the header's per-level
+// ranges and the indirect arguments (finalize), the vertex keys; scan_scratch holds
+// scan_scratch_bytes(total_words + 1). Part of record_cells; the dynamic update (update.cpp) lays a changed cell
+// occupancy out with it. Ends with a barrier.
+void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
+                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys);
 void record_level1(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scratch, VkBuffer args_buffer,
                    VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
                    VkDeviceAddress sums, uint32_t chunk);

@@ -7,7 +7,7 @@
 namespace render::lgh {
 
 rt::Result<LghRun> LghRunner::build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
-                                         LghStorage& storage, const LghParams& params) {
+                                         LghStorage& storage, const LghParams& params, const LghGrid& grid) {
     graph::FrameGraph g(1, 1);
     graph::ImportedBuffer iv;
     iv.buffer = vpls.handle();
@@ -19,6 +19,7 @@ rt::Result<LghRun> LghRunner::build_once(const vk::Buffer& vpls, const vk::Buffe
     in.vpls = g.import_buffer("vpls", iv);
     in.count = g.import_buffer("vpls.count", ic);
     in.capacity = capacity;
+    in.grid = grid;
     GL_TRY_ASSIGN(LghHandles h, add_lgh_build(g, LghEnv{ctx_, pipelines_}, in, storage, params));
     (void)h;
     GL_TRY(g.compile());
@@ -31,13 +32,13 @@ rt::Result<LghRun> LghRunner::build_once(const vk::Buffer& vpls, const vk::Buffe
 }
 
 rt::Result<LghRun> LghRunner::build(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
-                                    LghStorage& storage, const LghParams& params) {
+                                    LghStorage& storage, const LghParams& params, const LghGrid& grid) {
     if (!storage.header() || storage.capacity().vpls < capacity || storage.capacity().accumulation != params.accumulation)
         GL_TRY(storage.reserve(ctx_, estimate_capacity(capacity, params.accumulation)));
-    GL_TRY_ASSIGN(LghRun run, build_once(vpls, count, capacity, storage, params));
+    GL_TRY_ASSIGN(LghRun run, build_once(vpls, count, capacity, storage, params, grid));
     GL_TRY_ASSIGN(const bool refit, storage.fit(ctx_, run.header));
     if (!refit) return run;
-    GL_TRY_ASSIGN(LghRun again, build_once(vpls, count, capacity, storage, params));
+    GL_TRY_ASSIGN(LghRun again, build_once(vpls, count, capacity, storage, params, grid));
     again.attempts = 2;
     if (again.header.overflow)
         return rt::Error{rt::str("lgh build: still over capacity after refitting the storage to ",

@@ -23,13 +23,13 @@ public:
     LghRunner(vk::Context& ctx, passes::PipelineCache& pipelines) : ctx_(ctx), pipelines_(pipelines), backend_(ctx) {}
 
     // Builds the LGH of vpls[0..min(count word, capacity)) into `storage` (reserved for `capacity` first if
-    // smaller). `count` holds the count word at offset 0.
+    // smaller) on `grid`. `count` holds the count word at offset 0.
     rt::Result<LghRun> build(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity, LghStorage& storage,
-                             const LghParams& params);
+                             const LghParams& params, const LghGrid& grid = {});
 
 private:
     rt::Result<LghRun> build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
-                                  LghStorage& storage, const LghParams& params);
+                                  LghStorage& storage, const LghParams& params, const LghGrid& grid);
     vk::Context& ctx_;
     passes::PipelineCache& pipelines_;
     graph::VulkanBackend backend_;

@@ -2,6 +2,7 @@
 // neighbours 2V + k of level l-1 with the restriction weights and re-centring of lgh_restrict (in fixed point,
 // lgh_fixed_restrict). Applied level after level this is exactly the gather from level 1 with the level-l
 // hat weights w_V(u) (= scattering every VPL into level l); 27 reads a vertex, 27 loop iterations.
+// With LGH_GATHER_DIRTY (lgh-update-gather-<l>, issue D1) only the vertices flagged in `dirty` are gathered.
 layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 
@@ -10,6 +11,9 @@ layout(push_constant, scalar) uniform Push {
     uint64_t ranks;
     uint64_t keys;
     uint64_t sums;
+#ifdef LGH_GATHER_DIRTY
+    uint64_t dirty;
+#endif
     uint level;
 } pc;
 
@@ -20,6 +24,9 @@ void main() {
     if (i >= lv.count) return;
     LghLevel fl = hdr.level[pc.level - 2u];
     uint vi = lv.first + i;
+#ifdef LGH_GATHER_DIRTY
+    if (UintRef(pc.dirty).v[vi] == 0u) return;
+#endif
     ivec3 v2 = 2 * ivec3(lgh_unpack_vertex(UintRef(pc.keys).v[vi]));
     UintRef bits = UintRef(pc.bits);
     UintRef ranks = UintRef(pc.ranks);

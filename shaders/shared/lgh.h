@@ -130,14 +130,10 @@ GRID_FN int lgh_weight_exponent(uint n) { return 60 - lgh_ceil_log2(n); }
 // The header a build starts from: grid, levels and bitmap layout from the bounds of the valid VPLs (lo > hi
 // when there are none), `count` VPLs read, `valid` of them usable, the largest flux component, the most levels
 // the storage was sized for and the caller's minimum root size. Counts are filled in by the build.
-GRID_FN LghHeader lgh_init_header(vec3 lo, vec3 hi, uint count, uint valid, float max_flux, uint max_levels,
-                                  float min_size, uint fixed_point) {
+// The same with exactly `levels` levels and the root cube of the box [lo, hi] (a grid given by the caller).
+GRID_FN LghHeader lgh_init_header_levels(vec3 lo, vec3 hi, uint count, uint valid, float max_flux, uint levels,
+                                         float min_size, uint fixed_point) {
     LghHeader h;
-    if (valid == 0u) {
-        lo = vec3(0.0f);
-        hi = vec3(0.0f);
-    }
-    uint levels = min(lgh_level_count(valid), max(max_levels, 1u));
     h.root_size = lgh_root_size(lo, hi, min_size);
     h.origin = lgh_root_origin(lo, hi, h.root_size);
     h.bounds_lo = lo;
@@ -182,6 +178,35 @@ GRID_FN LghHeader lgh_init_header(vec3 lo, vec3 hi, uint count, uint valid, floa
     h.fixed_point = fixed_point;
     h.pad0 = 0u;
     h.pad1 = 0u;
+    return h;
+}
+
+GRID_FN LghHeader lgh_init_header(vec3 lo, vec3 hi, uint count, uint valid, float max_flux, uint max_levels,
+                                  float min_size, uint fixed_point) {
+    if (valid == 0u) {
+        lo = vec3(0.0f);
+        hi = vec3(0.0f);
+    }
+    uint levels = min(lgh_level_count(valid), max(max_levels, 1u));
+    return lgh_init_header_levels(lo, hi, count, valid, max_flux, levels, min_size, fixed_point);
+}
+
+// The grid a dynamically updated hierarchy keeps across updates (issue D1; render/cpu/lgh_update.h,
+// render/lgh/update.h): the root cube of the VPLs' bounds grown on every side by `margin` x their largest extent
+// (at least min_size), and fixed-point exponents with room for lgh_update_max_valid(valid) VPLs of flux up to
+// 2 x max_flux, so small motions and moderate growth never force a rebuild. The header's bounds are the grown box.
+GRID_FN uint lgh_update_max_valid(uint valid) { return max(valid > 0x7fffffffu ? 0xffffffffu : 2u * valid, 2u); }
+GRID_FN LghHeader lgh_update_header(vec3 lo, vec3 hi, uint count, uint valid, float max_flux, uint max_levels,
+                                    float min_size, float margin) {
+    if (valid > 0u) {
+        vec3 ext = hi - lo;
+        float grow = margin * max(max(ext.x, max(ext.y, ext.z)), min_size);
+        lo = lo - vec3(grow);
+        hi = hi + vec3(grow);
+    }
+    LghHeader h = lgh_init_header(lo, hi, count, valid, max_flux, max_levels, min_size, 1u);
+    h.flux_exp = lgh_flux_exponent(2.0f * max_flux, lgh_update_max_valid(valid));
+    h.weight_exp = lgh_weight_exponent(lgh_update_max_valid(valid));
     return h;
 }
 

@@ -11,3 +11,7 @@ gridlight_add_test(lgh_large_tests
   SOURCES lgh_large_test.cpp lgh_check.cpp
   LIBS gridlight::gpu_test_support
   LABELS "unit;gpu")
+gridlight_add_test(lgh_update_gpu_tests
+  SOURCES lgh_update_gpu_test.cpp lgh_check.cpp
+  LIBS gridlight::gpu_test_support
+  LABELS "unit;gpu")

@@ -16,18 +16,24 @@ using render::lgh::LghRunner;
 using render::lgh::LghStorage;
 
 rt::Result<Built> build_gpu(render::vk::Context& ctx, const std::vector<shared::Vpl>& vpls, const LghParams& params,
-                            uint32_t capacity, int64_t count) {
+                            uint32_t capacity, int64_t count, const render::lgh::LghGrid& grid) {
     const uint32_t n = count < 0 ? uint32_t(vpls.size()) : uint32_t(count);
     const uint32_t cap = std::max<uint32_t>({capacity, uint32_t(vpls.size()), 1u});
     GL_TRY_ASSIGN(render::lgh::VplBuffers bufs, render::lgh::upload_vpls(ctx, vpls, n, cap));
     LghStorage storage;
     LghRunner runner(ctx, test::pipeline_cache(ctx));
+    GL_TRY_ASSIGN(render::lgh::LghRun run, runner.build(bufs.vpls, bufs.count, cap, storage, params, grid));
+    GL_TRY_ASSIGN(Built b, download(ctx, storage, run.header));
+    b.run = std::move(run);
+    return b;
+}
+
+rt::Result<Built> download(render::vk::Context& ctx, const LghStorage& storage, const shared::LghHeader& h) {
     Built b;
-    GL_TRY_ASSIGN(b.run, runner.build(bufs.vpls, bufs.count, cap, storage, params));
-    b.header = b.run.header;
+    b.header = h;
     GL_TRY_ASSIGN(b.lights, storage.read_lights(ctx, b.header));
     GL_TRY_ASSIGN(b.keys, storage.read_keys(ctx, b.header));
-    if (params.accumulation == Accumulation::fixed64) {
+    if (h.fixed_point) {
         GL_TRY_ASSIGN(b.fixed, storage.read_fixed(ctx, b.header));
     } else {
         GL_TRY_ASSIGN(b.sums, storage.read_sums(ctx, b.header));
@@ -102,6 +108,21 @@ std::string check_invariants(const std::vector<shared::Vpl>& vpls, uint32_t coun
     return err.str();
 }
 
+std::string compare_headers(const shared::LghHeader& a, const shared::LghHeader& b) {
+    std::ostringstream os;
+    if (a.levels != b.levels) os << "levels " << a.levels << " vs " << b.levels << "\n";
+    if (a.cells != b.cells) os << "cells " << a.cells << " vs " << b.cells << "\n";
+    if (a.vertices != b.vertices) os << "vertices " << a.vertices << " vs " << b.vertices << "\n";
+    if (a.lights != b.lights) os << "lights " << a.lights << " vs " << b.lights << "\n";
+    for (uint32_t l = 0; l < std::min(a.levels, b.levels); ++l) {
+        const shared::LghLevel &x = a.level[l], &y = b.level[l];
+        if (x.first != y.first || x.count != y.count || x.light_first != y.light_first || x.light_count != y.light_count)
+            os << "level " << l + 1 << ": vertices " << x.first << "+" << x.count << " vs " << y.first << "+" << y.count
+               << ", lights " << x.light_first << "+" << x.light_count << " vs " << y.light_first << "+" << y.light_count << "\n";
+    }
+    return os.str();
+}
+
 namespace {
 
 // |a - b| <= rel x scale, per component.
@@ -152,21 +173,6 @@ std::string compare_lights(const shared::GridLight& a, const shared::GridLight& 
             os << " spread[" << c << "] " << a.spread[c] << " vs " << b.spread[c];
     }
     if (!close(a.weight, b.weight, std::abs(b.weight), rel)) os << " weight " << a.weight << " vs " << b.weight;
-    return os.str();
-}
-
-std::string compare_headers(const shared::LghHeader& a, const shared::LghHeader& b) {
-    std::ostringstream os;
-    if (a.levels != b.levels) os << "levels " << a.levels << " vs " << b.levels << "\n";
-    if (a.cells != b.cells) os << "cells " << a.cells << " vs " << b.cells << "\n";
-    if (a.vertices != b.vertices) os << "vertices " << a.vertices << " vs " << b.vertices << "\n";
-    if (a.lights != b.lights) os << "lights " << a.lights << " vs " << b.lights << "\n";
-    for (uint32_t l = 0; l < std::min(a.levels, b.levels); ++l) {
-        const shared::LghLevel &x = a.level[l], &y = b.level[l];
-        if (x.first != y.first || x.count != y.count || x.light_first != y.light_first || x.light_count != y.light_count)
-            os << "level " << l + 1 << ": vertices " << x.first << "+" << x.count << " vs " << y.first << "+" << y.count
-               << ", lights " << x.light_first << "+" << x.light_count << " vs " << y.light_first << "+" << y.light_count << "\n";
-    }
     return os.str();
 }
 
@@ -262,6 +268,60 @@ std::string compare(const Built& a, const Built& b, double rel) {
     }
     return compare_all(a.header, b.header, a.keys, b.keys, GpuSums{a}, GpuSums{b}, n, a.lights, b.lights, rel, fixed,
                        rel == 0.0);
+}
+
+shared::Vpl make_vpl(std::mt19937& rng, glm::vec3 lo, glm::vec3 hi, float flux_lo, float flux_hi, uint32_t slot) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    shared::Vpl v{};
+    v.position = lo + (hi - lo) * glm::vec3(u(rng), u(rng), u(rng));
+    v.normal = glm::normalize(glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) + 0.1f));
+    const float f = flux_lo * std::pow(flux_hi / flux_lo, u(rng));
+    v.flux = glm::vec3(f, f * u(rng), f * (0.5f + 0.5f * u(rng)));
+    v.slot = slot;
+    return v;
+}
+
+void random_change(std::mt19937& rng, std::vector<shared::Vpl>& vpls, std::vector<shared::Vpl>& removed,
+                   std::vector<shared::Vpl>& added, glm::vec3 lo, glm::vec3 hi, uint32_t emitters) {
+    removed.clear();
+    added.clear();
+    std::uniform_int_distribution<int> kind(0, 4);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const int k = kind(rng);
+    std::vector<size_t> picked;
+    if (k == 0 || k == 4) {   // one emitter's VPLs
+        const uint32_t e = std::uniform_int_distribution<uint32_t>(0, emitters - 1)(rng);
+        for (size_t i = 0; i < vpls.size(); ++i)
+            if (vpls[i].emitter == e) picked.push_back(i);
+    } else if (k == 1 || k == 2) {   // scattered
+        std::uniform_int_distribution<size_t> any(0, vpls.size() - 1);
+        for (int i = 0; i < 40; ++i) picked.push_back(any(rng));
+        std::sort(picked.begin(), picked.end());
+        picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
+    }
+    const glm::vec3 offset = 0.02f * (hi - lo) * glm::vec3(u(rng), u(rng), u(rng));
+    const float scale = 0.5f + 0.5f * (u(rng) + 1.0f) * 0.5f;   // [0.5, 1]: stays within the exponents
+    std::vector<shared::Vpl> keep;
+    std::vector<bool> gone(vpls.size(), false);
+    for (size_t i : picked) {
+        removed.push_back(vpls[i]);
+        gone[i] = true;
+        shared::Vpl v = vpls[i];
+        if (k == 0 || k == 1) v.position = glm::clamp(v.position + offset, lo, hi);   // moved
+        if (k == 4) v.flux *= scale;                                                   // dimmed
+        if (k != 2) added.push_back(v);                                                // k == 2: removed only
+    }
+    if (k == 3) {   // new VPLs
+        for (int i = 0; i < 60; ++i) {
+            shared::Vpl v = make_vpl(rng, lo, hi);
+            v.emitter = emitters - 1;
+            added.push_back(v);
+        }
+    }
+    for (size_t i = 0; i < vpls.size(); ++i)
+        if (!gone[i]) keep.push_back(vpls[i]);
+    keep.insert(keep.end(), added.begin(), added.end());
+    vpls = std::move(keep);
 }
 
 }  // namespace lgh_test

@@ -10,23 +10,14 @@
 #include <random>
 
 #include "render/cpu/lgh_update.h"
+#include "tests/unit/lgh/lgh_check.h"
 
 namespace {
 
 using render::cpu::CpuLgh;
 using render::cpu::CpuLghUpdater;
-
-shared::Vpl make_vpl(std::mt19937& rng, glm::vec3 lo, glm::vec3 hi, float flux_lo = 0.1f, float flux_hi = 2.0f,
-                     uint32_t slot = 0) {
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    shared::Vpl v{};
-    v.position = lo + (hi - lo) * glm::vec3(u(rng), u(rng), u(rng));
-    v.normal = glm::normalize(glm::vec3(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) + 0.1f));
-    const float f = flux_lo * std::pow(flux_hi / flux_lo, u(rng));
-    v.flux = glm::vec3(f, f * u(rng), f * (0.5f + 0.5f * u(rng)));
-    v.slot = slot;
-    return v;
-}
+using lgh_test::make_vpl;
+using lgh_test::random_change;
 
 // The fresh build the update must equal: the same VPLs on the updated hierarchy's grid.
 CpuLgh fresh(const std::vector<shared::Vpl>& vpls, const CpuLgh& updated) {
@@ -52,51 +43,6 @@ void expect_identical(const CpuLgh& a, const CpuLgh& b, const std::string& when)
     }
     ASSERT_EQ(a.lights.size(), b.lights.size());
     EXPECT_EQ(std::memcmp(a.lights.data(), b.lights.data(), a.lights.size() * sizeof(shared::GridLight)), 0);
-}
-
-// One random change of `vpls`: a coherent group (the VPLs of one "emitter", a slot range) moved by a small offset,
-// scattered VPLs moved, some removed, some added, or the fluxes of a group scaled. Returns removed and added.
-void random_change(std::mt19937& rng, std::vector<shared::Vpl>& vpls, std::vector<shared::Vpl>& removed,
-                   std::vector<shared::Vpl>& added, glm::vec3 lo, glm::vec3 hi, uint32_t emitters) {
-    removed.clear();
-    added.clear();
-    std::uniform_int_distribution<int> kind(0, 4);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    const int k = kind(rng);
-    std::vector<size_t> picked;
-    if (k == 0 || k == 4) {   // one emitter's VPLs
-        const uint32_t e = std::uniform_int_distribution<uint32_t>(0, emitters - 1)(rng);
-        for (size_t i = 0; i < vpls.size(); ++i)
-            if (vpls[i].emitter == e) picked.push_back(i);
-    } else if (k == 1 || k == 2) {   // scattered
-        std::uniform_int_distribution<size_t> any(0, vpls.size() - 1);
-        for (int i = 0; i < 40; ++i) picked.push_back(any(rng));
-        std::sort(picked.begin(), picked.end());
-        picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
-    }
-    const glm::vec3 offset = 0.02f * (hi - lo) * glm::vec3(u(rng), u(rng), u(rng));
-    const float scale = 0.5f + 0.5f * (u(rng) + 1.0f) * 0.5f;   // [0.5, 1]: stays within the exponents
-    std::vector<shared::Vpl> keep;
-    std::vector<bool> gone(vpls.size(), false);
-    for (size_t i : picked) {
-        removed.push_back(vpls[i]);
-        gone[i] = true;
-        shared::Vpl v = vpls[i];
-        if (k == 0 || k == 1) v.position = glm::clamp(v.position + offset, lo, hi);   // moved
-        if (k == 4) v.flux *= scale;                                                   // dimmed
-        if (k != 2) added.push_back(v);                                                // k == 2: removed only
-    }
-    if (k == 3) {   // new VPLs
-        for (int i = 0; i < 60; ++i) {
-            shared::Vpl v = make_vpl(rng, lo, hi);
-            v.emitter = emitters - 1;
-            added.push_back(v);
-        }
-    }
-    for (size_t i = 0; i < vpls.size(); ++i)
-        if (!gone[i]) keep.push_back(vpls[i]);
-    keep.insert(keep.end(), added.begin(), added.end());
-    vpls = std::move(keep);
 }
 
 TEST(LghUpdate, RandomChangesEqualAFreshBuildBitForBit) {

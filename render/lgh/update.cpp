@@ -1,0 +1,498 @@
+#include "render/lgh/update.h"
+
+#include <algorithm>
+
+#include "render/lgh/gpu_steps.h"
+#include "render/vk/context.h"
+#include "shared/vpl.h"
+
+namespace render::lgh {
+
+using graph::Access;
+using graph::BufferHandle;
+
+namespace {
+
+uint64_t align256(uint64_t x) { return (x + 255) & ~uint64_t(255); }
+
+struct CellsPush {
+    uint64_t removed, added, counts, bits, state;
+    uint32_t n_removed, n_added, vpl_count, max_valid;
+    float max_flux;
+    uint32_t max_levels;
+};
+struct MovePush {
+    uint64_t old_header, old_keys, old_sums, bits, ranks, sums;
+    uint32_t capacity;
+};
+struct Level1Push {
+    uint64_t removed, added, bits, ranks, sums, dirty;
+    uint32_t n_removed, n_added;
+};
+struct GatherDirtyPush {
+    uint64_t bits, ranks, keys, sums, dirty;
+    uint32_t level;
+};
+
+struct UpdatePipelines {
+    const vk::Pipeline* cells[4];
+    const vk::Pipeline *move, *level1, *gather;
+};
+
+rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
+    UpdatePipelines p{};
+    for (uint32_t m = 0; m < 4; ++m) {
+        vk::ComputePipelineDesc d{"lgh/update_cells.comp"};
+        d.spec.set(0, m);
+        GL_TRY_ASSIGN(p.cells[m], c.compute(rt::str("lgh/update_cells.comp:mode", m), d));
+    }
+    GL_TRY_ASSIGN(p.move, c.compute("lgh/update_move.comp"));
+    GL_TRY_ASSIGN(p.level1, c.compute("lgh/update_level1.comp"));
+    GL_TRY_ASSIGN(p.gather, c.compute("lgh/update_gather.comp"));
+    return p;
+}
+
+// The update's transient scratch: the old header, keys and sums, the dirty flags, the compaction's flags and
+// the scans' partials.
+struct UpdateScratch {
+    uint64_t old_header = 0, old_keys = 0, old_sums = 0, dirty = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
+};
+UpdateScratch update_scratch(const Plan& plan) {
+    UpdateScratch s;
+    uint64_t o = 0;
+    auto take = [&](uint64_t bytes) {
+        const uint64_t at = o;
+        o += align256(std::max<uint64_t>(bytes, 4));
+        return at;
+    };
+    const uint64_t v = plan.vertices;
+    s.old_header = take(sizeof(shared::LghHeader));
+    s.old_keys = take(v * 4);
+    s.old_sums = take(v * sums_bytes_per_vertex(Accumulation::fixed64));
+    s.dirty = take(v * 4);
+    s.flags = take((v + 1) * 4);
+    s.flags_scan = take(scan_scratch_bytes(v + 1));
+    s.bits_scan = take(scan_scratch_bytes(uint64_t(plan.bitmap.total_words) + 1));
+    s.total = o;
+    return s;
+}
+
+uint64_t dense_cells(uint32_t max_levels) { return uint64_t(1) << (3 * (std::max(max_levels, 1u) - 1)); }
+
+}  // namespace
+
+std::string update_refusal(uint32_t status) {
+    if (status & k_update_unknown_removal) return "a removed VPL lies in a cell that holds none";
+    if (status & k_update_outside_root) return "an added VPL lies outside the root cell";
+    if (status & k_update_grid_refused)
+        return "the VPL count calls for another level count, or the count or an added flux exceeds the fixed-point "
+               "exponents' headroom";
+    return {};
+}
+
+// --- LghUpdateState
+
+rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity) {
+    if (counts_ && max_levels_ == capacity.max_levels) return {};
+    const uint64_t bytes = dense_cells(capacity.max_levels) * 4;
+    if (bytes > (512ull << 20))
+        return rt::Error{rt::str("lgh update: ", capacity.max_levels, " levels need ", bytes >> 20,
+                                 " MiB of per-cell counts (at most 512 MiB)")};
+    GL_TRY_ASSIGN(counts_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                    "lgh.update.counts"}));
+    GL_TRY_ASSIGN(status_, vk::Buffer::create(ctx, {16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                    "lgh.update.status"}));
+    max_levels_ = capacity.max_levels;
+    states_[0] = states_[1] = {};
+    return {};
+}
+
+LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph) {
+    const vk::Buffer* bufs[2] = {&counts_, &status_};
+    const char* names[2] = {"lgh.update.counts", "lgh.update.status"};
+    BufferHandle* out[2] = {&handles_.counts, &handles_.status};
+    for (int i = 0; i < 2; ++i) {
+        graph::ImportedBuffer ib;
+        ib.buffer = bufs[i]->handle();
+        ib.size = bufs[i]->size();
+        ib.state = states_[i];
+        *out[i] = graph.import_buffer(names[i], ib);
+    }
+    return handles_;
+}
+
+void LghUpdateState::end_frame(const graph::FrameGraph& graph) {
+    const BufferHandle hs[2] = {handles_.counts, handles_.status};
+    for (int i = 0; i < 2; ++i) {
+        const graph::ResourceState s = graph.final_state(hs[i]);
+        if (s.stage != 0) states_[i] = s;
+    }
+}
+
+rt::Result<uint32_t> LghUpdateState::read_status(vk::Context& ctx) const {
+    uint32_t s = 0;
+    GL_TRY(vk::download(ctx, status_, &s, sizeof(s)));
+    return s;
+}
+
+rt::Result<std::vector<uint32_t>> LghUpdateState::read_counts(vk::Context& ctx) const {
+    return vk::download_vector<uint32_t>(ctx, counts_, size_t(counts_.size() / 4));
+}
+
+// --- passes
+
+rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const LghInput& input,
+                                 const LghStorage& storage, const LghHandles& built, LghUpdateState& state) {
+    GL_TRY_ASSIGN(const UpdatePipelines up, fetch_update_pipelines(env.pipelines));
+    const LghUpdateState::Handles sh = state.import_into(g);
+    struct Data {
+        BufferHandle vpls, header, counts;
+    };
+    vk::Context* ctx = &env.ctx;
+    const uint32_t capacity = std::max(input.capacity, 1u);
+    const VkDeviceSize vpl_offset = input.vpl_offset;
+    const VkBuffer header_buf = storage.header().handle();
+    g.add_pass<Data>(
+        "lgh-update-counts",
+        [&](graph::Builder& b, Data& d) {
+            d.vpls = b.read(input.vpls, Access::storage_read_compute);
+            d.header = b.read(built.header, Access::storage_read_compute);
+            d.counts = b.write(sh.counts, Access::storage_read_write_compute);   // cleared in the pass, then counted
+        },
+        [=](graph::PassContext& pc, const Data& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            r.fill(pc.buffer(d.counts), 0, VK_WHOLE_SIZE, 0);
+            r.barrier();
+            r.use(up.cells[3], CellsPush{r.address(pc.buffer(d.vpls)) + vpl_offset, 0, r.address(pc.buffer(d.counts)), 0,
+                                         r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0});
+            r.linear(capacity);
+        });
+    return {};
+}
+
+rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, const LghUpdateInput& input,
+                                      LghStorage& storage, LghUpdateState& state, const LghParams& params) {
+    if (params.accumulation != Accumulation::fixed64 || storage.capacity().accumulation != Accumulation::fixed64)
+        return rt::Error{"lgh update: the dynamic update needs fixed-point sums (lgh.deterministic=on)"};
+    if (!storage.built()) return rt::Error{"lgh update: the storage holds no hierarchy to update"};
+    if ((input.removed.count && !input.removed.vpls.valid()) || (input.added.count && !input.added.vpls.valid()))
+        return rt::Error{"lgh update: a changed-VPL buffer handle is invalid"};
+    const uint64_t changed = uint64_t(input.removed.count) + input.added.count;
+    if (changed * 8 > 0xffffffffull) return rt::Error{rt::str("lgh update: ", changed, " changed VPLs (at most 2^29)")};
+    const uint32_t max_bins = sort_max_bins(env.ctx.info().limits.maxComputeSharedMemorySize);
+    GL_TRY_ASSIGN(const Pipelines pl, fetch_pipelines(env.pipelines, Accumulation::fixed64, max_bins));
+    GL_TRY_ASSIGN(const UpdatePipelines up, fetch_update_pipelines(env.pipelines));
+    const LghCapacity cap = storage.capacity();
+    const Plan plan = make_plan(cap, params, cap.vpls, env.ctx.info().limits.maxComputeWorkGroupCount[0], max_bins);
+    const UpdateScratch us = update_scratch(plan);
+    // The compaction's scan flags in the update's scratch.
+    Plan compact_plan = plan;
+    compact_plan.scratch.flags = us.flags;
+    compact_plan.scratch.flags_scan = us.flags_scan;
+
+    LghHandles h = storage.import_into(g);
+    h.rebuilt = false;
+    const LghUpdateState::Handles sh = state.import_into(g);
+    vk::Context* ctx = &env.ctx;
+    const VkBuffer header_buf = storage.header().handle();
+    const LghUpdateInput in = input;
+    const uint64_t sums_bytes = uint64_t(cap.vertices) * sums_bytes_per_vertex(Accumulation::fixed64);
+    const uint32_t n_changed = uint32_t(changed);
+
+    // Changed-VPL addresses (0 for an empty span: the shaders then read none).
+    auto change_address = [](Recorder& r, graph::PassContext& pc, BufferHandle b, const LghChange& c) -> uint64_t {
+        return c.count ? r.address(pc.buffer(b)) + c.offset : 0;
+    };
+
+    // --- lgh-update-cells
+    struct CellsData {
+        BufferHandle removed, added, header, counts, status, bits;
+    };
+    const CellsData& cd = g.add_pass<CellsData>(
+        "lgh-update-cells",
+        [&](graph::Builder& b, CellsData& d) {
+            if (in.removed.count) d.removed = b.read(in.removed.vpls, Access::storage_read_compute);
+            if (in.added.count && !(in.removed.count && in.added.vpls.index == in.removed.vpls.index))
+                d.added = b.read(in.added.vpls, Access::storage_read_compute);
+            d.header = b.write(h.header, Access::storage_read_write_compute);
+            d.counts = b.write(sh.counts, Access::storage_read_write_compute);
+            d.status = b.write(sh.status, Access::storage_read_write_compute);   // cleared in the pass
+            d.bits = b.write(h.bits, Access::storage_read_write_compute);
+        },
+        [=](graph::PassContext& pc, const CellsData& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            const BufferHandle added = d.added.valid() ? d.added : d.removed;
+            CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
+                           r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.status)),
+                           in.removed.count, in.added.count, in.vpl_count, in.max_valid, in.max_flux, cap.max_levels};
+            r.fill(pc.buffer(d.status), 0, 16, 0);
+            r.barrier();
+            for (uint32_t mode = 0; mode < 3; ++mode) {
+                r.use(up.cells[mode], push);
+                if (mode == 2) r.groups(1);
+                else r.linear(n_changed);
+                r.barrier();
+            }
+        });
+    h.header = cd.header;
+    h.bits = cd.bits;
+    BufferHandle counts = cd.counts, status = cd.status;
+
+    // --- lgh-update-layout
+    struct LayoutData {
+        BufferHandle header, bits, ranks, keys, sums, scratch, args;
+    };
+    const LayoutData& ld = g.add_pass<LayoutData>(
+        "lgh-update-layout",
+        [&](graph::Builder& b, LayoutData& d) {
+            d.header = b.write(h.header, Access::storage_read_write_compute);
+            d.bits = b.write(h.bits, Access::storage_read_write_compute);
+            d.ranks = b.write(h.ranks, Access::storage_read_write_compute);
+            d.keys = b.write(h.keys, Access::storage_read_write_compute);
+            d.sums = b.write(h.sums, Access::storage_read_write_compute);
+            d.scratch = b.write(b.create_buffer("lgh.update.scratch", {us.total}), Access::storage_read_write_compute);
+            d.args = b.write(b.create_buffer("lgh.update.args", {k_args_bytes}), Access::storage_write_compute);
+        },
+        [=](graph::PassContext& pc, const LayoutData& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            const VkBuffer scratch = pc.buffer(d.scratch);
+            const VkDeviceAddress sa = r.address(scratch);
+            r.copy(pc.buffer(d.header), 0, scratch, us.old_header, sizeof(shared::LghHeader));
+            r.copy(pc.buffer(d.keys), 0, scratch, us.old_keys, uint64_t(cap.vertices) * 4);
+            r.copy(pc.buffer(d.sums), 0, scratch, us.old_sums, sums_bytes);
+            r.barrier();
+            record_vertex_layout(r, pl, plan, sa + us.bits_scan, r.address(pc.buffer(d.args)), r.address(pc.buffer(d.bits)),
+                                 r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)));
+            r.fill(pc.buffer(d.sums), 0, sums_bytes, 0);
+            r.barrier();
+            r.use(up.move, MovePush{sa + us.old_header, sa + us.old_keys, sa + us.old_sums, r.address(pc.buffer(d.bits)),
+                                    r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)), cap.vertices});
+            r.linear(cap.vertices);
+        });
+    h.header = ld.header;
+    h.bits = ld.bits;
+    h.ranks = ld.ranks;
+    h.keys = ld.keys;
+    h.sums = ld.sums;
+    BufferHandle scratch = ld.scratch, args = ld.args;
+
+    // --- lgh-update-level1
+    struct Level1Data {
+        BufferHandle removed, added, header, bits, ranks, sums, scratch;
+    };
+    const Level1Data& l1 = g.add_pass<Level1Data>(
+        "lgh-update-level1",
+        [&](graph::Builder& b, Level1Data& d) {
+            if (in.removed.count) d.removed = b.read(in.removed.vpls, Access::storage_read_compute);
+            if (in.added.count && !(in.removed.count && in.added.vpls.index == in.removed.vpls.index))
+                d.added = b.read(in.added.vpls, Access::storage_read_compute);
+            d.header = b.read(h.header, Access::storage_read_compute);
+            d.bits = b.read(h.bits, Access::storage_read_compute);
+            d.ranks = b.read(h.ranks, Access::storage_read_compute);
+            d.sums = b.write(h.sums, Access::storage_read_write_compute);
+            d.scratch = b.write(scratch, Access::storage_read_write_compute);
+        },
+        [=](graph::PassContext& pc, const Level1Data& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            const BufferHandle added = d.added.valid() ? d.added : d.removed;
+            const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
+            r.fill(pc.buffer(d.scratch), us.dirty, uint64_t(cap.vertices) * 4, 0);
+            r.barrier();
+            r.use(up.level1, Level1Push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
+                                        r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
+                                        r.address(pc.buffer(d.sums)), sa + us.dirty, in.removed.count, in.added.count});
+            r.linear(uint64_t(n_changed) * 8);
+        });
+    h.sums = l1.sums;
+    scratch = l1.scratch;
+
+    // --- lgh-update-gather-<l>
+    for (uint32_t l = 2; l <= cap.max_levels; ++l) {
+        struct GData {
+            BufferHandle header, args, bits, ranks, keys, sums, scratch;
+        };
+        const GData& gd = g.add_pass<GData>(
+            "lgh-update-gather-" + std::to_string(l),
+            [&](graph::Builder& b, GData& d) {
+                d.header = b.read(h.header, Access::storage_read_compute);
+                d.args = b.read(args, Access::indirect);
+                d.bits = b.read(h.bits, Access::storage_read_compute);
+                d.ranks = b.read(h.ranks, Access::storage_read_compute);
+                d.keys = b.read(h.keys, Access::storage_read_compute);
+                d.sums = b.write(h.sums, Access::storage_read_write_compute);
+                d.scratch = b.read(scratch, Access::storage_read_compute);
+            },
+            [=](graph::PassContext& pc, const GData& d) {
+                Recorder r(*ctx, pc.cmd(), header_buf);
+                r.use(up.gather, GatherDirtyPush{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
+                                                 r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
+                                                 r.address(pc.buffer(d.scratch)) + us.dirty, l});
+                r.indirect(pc.buffer(d.args), l - 1);
+            });
+        h.sums = gd.sums;
+    }
+
+    // --- lgh-update-compact
+    struct CData {
+        BufferHandle header, scratch, args, keys, sums, lights;
+    };
+    const CData& xd = g.add_pass<CData>(
+        "lgh-update-compact",
+        [&](graph::Builder& b, CData& d) {
+            d.header = b.write(h.header, Access::storage_read_write_compute);
+            d.scratch = b.write(scratch, Access::storage_read_write_compute);
+            d.args = b.read(args, Access::indirect);
+            d.keys = b.read(h.keys, Access::storage_read_compute);
+            d.sums = b.read(h.sums, Access::storage_read_compute);
+            d.lights = b.write(h.lights, Access::storage_write_compute);
+        },
+        [=](graph::PassContext& pc, const CData& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            record_compact(r, pl, compact_plan, r.address(pc.buffer(d.scratch)), pc.buffer(d.args),
+                           r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)), r.address(pc.buffer(d.lights)));
+        });
+    h.header = xd.header;
+    h.lights = xd.lights;
+    h.keys = xd.keys;
+    h.sums = xd.sums;
+    g.export_resource(h.header);
+    g.export_resource(status);
+    g.export_resource(counts);
+    return h;
+}
+
+// --- GpuLghUpdater
+
+rt::Result<LghUpdateRun> GpuLghUpdater::build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
+                                                   const LghGrid& grid) {
+    graph::FrameGraph g(1, 1);
+    graph::ImportedBuffer iv;
+    iv.buffer = vpls.handle();
+    iv.size = vpls.size();
+    graph::ImportedBuffer ic;
+    ic.buffer = count.handle();
+    ic.size = count.size();
+    LghInput in;
+    in.vpls = g.import_buffer("vpls", iv);
+    in.count = g.import_buffer("vpls.count", ic);
+    in.capacity = capacity;
+    in.grid = grid;
+    const LghEnv env{ctx_, pipelines_};
+    GL_TRY_ASSIGN(const LghHandles h, add_lgh_build(g, env, in, storage_, params_));
+    GL_TRY(add_lgh_update_counts(g, env, in, storage_, h, state_));
+    GL_TRY(g.compile());
+    GL_TRY_ASSIGN(graph::ExecuteResult ex, backend_.execute(g));
+    storage_.end_frame(g, true);
+    state_.end_frame(g);
+    LghUpdateRun run;
+    run.timings = std::move(ex.timings);
+    GL_TRY_ASSIGN(run.header, storage_.read_header(ctx_));
+    return run;
+}
+
+rt::Result<LghUpdateRun> GpuLghUpdater::build_on(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
+                                                 const LghGrid& grid) {
+    capacity = std::max(capacity, 1u);
+    if (!storage_.holds(capacity, Accumulation::fixed64))
+        GL_TRY(storage_.reserve(ctx_, estimate_capacity(capacity, Accumulation::fixed64)));
+    GL_TRY(state_.reserve(ctx_, storage_.capacity()));
+    GL_TRY_ASSIGN(LghUpdateRun run, build_once(vpls, count, capacity, grid));
+    if (run.header.overflow) {
+        // Vertices with room for updates (LghStorage::fit would leave 10 %): 1.5 x what the build needed.
+        LghCapacity c = storage_.capacity();
+        c.vertices = uint32_t(std::min<uint64_t>(uint64_t(run.header.required_vertices) * 3 / 2 + 64, 0xffffffffu));
+        GL_TRY(storage_.reserve(ctx_, c));
+        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
+        GL_TRY_ASSIGN(LghUpdateRun again, build_once(vpls, count, capacity, grid));
+        if (again.header.overflow)
+            return rt::Error{rt::str("lgh update: still over capacity after growing the storage to ",
+                                     storage_.capacity().vertices, " vertices (needed ", again.header.required_vertices, ")")};
+        again.timings.insert(again.timings.begin(), run.timings.begin(), run.timings.end());
+        run = std::move(again);
+    }
+    header_ = run.header;
+    if (grid.mode == LghGrid::Mode::update) {
+        max_valid_ = shared::lgh_update_max_valid(header_.valid_vpls);
+        max_flux_ = 2.0f * header_.max_flux;
+    }
+    return run;
+}
+
+rt::Result<LghUpdateRun> GpuLghUpdater::build(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity) {
+    LghGrid grid;
+    grid.mode = LghGrid::Mode::update;
+    grid.margin = margin_;
+    return build_on(vpls, count, capacity, grid);
+}
+
+rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32_t n_removed, const vk::Buffer& added,
+                                               uint32_t n_added, const vk::Buffer& all, const vk::Buffer& all_count,
+                                               uint32_t all_capacity) {
+    if (!storage_.built()) return rt::Error{"lgh update: nothing built to update (GpuLghUpdater::build first)"};
+    if (uint64_t(n_removed) * sizeof(shared::Vpl) > removed.size() || uint64_t(n_added) * sizeof(shared::Vpl) > added.size())
+        return rt::Error{rt::str("lgh update: ", n_removed, " removed / ", n_added, " added VPLs exceed their buffers")};
+    uint32_t vpl_count = 0;
+    GL_TRY(vk::download(ctx_, all_count, &vpl_count, sizeof(vpl_count)));
+    vpl_count = std::min(vpl_count, all_capacity);
+    LghUpdateRun run;
+    std::string reason;
+    if (all_capacity > storage_.capacity().vpls) {
+        reason = rt::str(all_capacity, " VPL slots, the storage holds ", storage_.capacity().vpls);
+    } else {
+        graph::FrameGraph g(1, 1);
+        LghUpdateInput in;
+        graph::ImportedBuffer ir;
+        ir.buffer = removed.handle();
+        ir.size = removed.size();
+        graph::ImportedBuffer ia;
+        ia.buffer = added.handle();
+        ia.size = added.size();
+        in.removed = {g.import_buffer("lgh.update.removed", ir), 0, n_removed};
+        in.added = added.handle() == removed.handle() ? LghChange{in.removed.vpls, 0, n_added}
+                                                      : LghChange{g.import_buffer("lgh.update.added", ia), 0, n_added};
+        in.vpl_count = vpl_count;
+        in.max_valid = max_valid_;
+        in.max_flux = max_flux_;
+        GL_TRY_ASSIGN(const LghHandles h, add_lgh_update(g, LghEnv{ctx_, pipelines_}, in, storage_, state_, params_));
+        (void)h;
+        GL_TRY(g.compile());
+        GL_TRY_ASSIGN(graph::ExecuteResult ex, backend_.execute(g));
+        storage_.end_frame(g, false);
+        state_.end_frame(g);
+        run.timings = std::move(ex.timings);
+        GL_TRY_ASSIGN(run.header, storage_.read_header(ctx_));
+        GL_TRY_ASSIGN(run.status, state_.read_status(ctx_));
+        reason = update_refusal(run.status);
+        }
+    bool same_grid = false;   // only the storage was too small: rebuild on the same grid
+    if (reason.empty() && run.header.overflow) {
+        reason = rt::str("the new layout needs ", run.header.required_vertices, " vertices, the storage holds ",
+                         storage_.capacity().vertices);
+        same_grid = true;
+        LghCapacity c = storage_.capacity();
+        c.vertices = uint32_t(std::min<uint64_t>(uint64_t(run.header.required_vertices) * 3 / 2 + 64, 0xffffffffu));
+        GL_TRY(storage_.reserve(ctx_, c));
+    }
+    if (reason.empty()) {
+        header_ = run.header;
+        return run;
+    }
+    std::vector<graph::PassTiming> timings = std::move(run.timings);
+    const uint32_t status = run.status;
+    if (same_grid) {
+        LghGrid grid;
+        grid.mode = LghGrid::Mode::given;
+        grid.given = header_;
+        GL_TRY_ASSIGN(run, build_on(all, all_count, all_capacity, grid));
+    } else {
+        GL_TRY_ASSIGN(run, build(all, all_count, all_capacity));
+    }
+    timings.insert(timings.end(), run.timings.begin(), run.timings.end());
+    run.timings = std::move(timings);
+    run.rebuilt = true;
+    run.reason = reason;
+    run.status = status;
+    return run;
+}
+
+}  // namespace render::lgh

@@ -1,0 +1,144 @@
+// Dynamic update of the LGH on the GPU instead of a rebuild (issue D1; the CPU mirror is render/cpu/lgh_update.h).
+// Fixed-point sums only: int64 sums are exact and order-independent, so subtracting the changed VPLs' old
+// contributions and adding their new ones gives, bit for bit, what a fresh build of the same VPLs on the same grid
+// gathers — after any number of updates (no drift, no periodic rebuild).
+//
+// The grid is kept across updates: a build for updates uses LghGrid::Mode::update (the VPLs' bounds grown by a
+// margin, exponents with room for twice the VPLs and twice the largest flux; shared::lgh_update_header), so small
+// motions never move the root cell. Beside the storage an LghUpdateState keeps a VPL count per level-1 cell (dense,
+// 4 B x 8^(L-1): 8 MiB at L = 8), from which a cell's occupancy follows exactly.
+//
+// One update, as graph passes (none of them reads every VPL):
+//   lgh-update-cells     the changed VPLs' cell counts, the cells' occupancy bits, the header's VPL counts; the
+//                        status word flags what the update cannot take (below)
+//   lgh-update-layout    old keys, header and sums copied aside; vertex occupancy, ranks, per-level ranges and
+//                        keys laid out again from the cell bits (the build's dilation and scan, O(bitmap)); the
+//                        sums of every vertex still stored moved to its new index (O(vertices)), new ones zero
+//   lgh-update-level1    each changed VPL's 8 corner contributions added (negated when removed) with int64
+//                        atomics; the vertices of levels >= 2 whose 8 cells hold a changed VPL flagged
+//   lgh-update-gather-<l> the flagged vertices of level l gathered again from level l-1 (the build's formula)
+//   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))
+// Cost: O(changed VPLs) for the deltas, O(stored vertices + bitmap words) for the layout and the compaction;
+// the build's O(VPLs) bounds, sort and level-1 gather are what it saves.
+//
+// The status word: k_update_outside_root (an added VPL left the root cube), k_update_unknown_removal (a removed VPL
+// whose cell held none: the removals were not VPLs of the hierarchy), k_update_grid_refused (the valid count calls
+// for another level count — more levels, or two fewer — or the count or an added flux exceeds the exponents'
+// headroom); any of them, or a vertex overflow of the storage, means the result is void: rebuild (GpuLghUpdater
+// does, and reports why). k_update_layout_changed (a cell became occupied or empty) is information only.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "render/graph/vulkan_backend.h"
+#include "render/lgh/build.h"
+#include "render/vk/buffer.h"
+
+namespace render::lgh {
+
+inline constexpr uint32_t k_update_outside_root = 1;
+inline constexpr uint32_t k_update_unknown_removal = 2;
+inline constexpr uint32_t k_update_layout_changed = 4;
+inline constexpr uint32_t k_update_grid_refused = 8;
+// Why a status word voids an update ("" when it does not).
+std::string update_refusal(uint32_t status);
+
+// The update's persistent buffers beside an LghStorage: the per-cell VPL counts and the status word.
+class LghUpdateState {
+public:
+    // Sized for the storage's most levels (8^(max_levels - 1) cells).
+    rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
+    uint64_t bytes() const { return counts_.size() + status_.size(); }
+    struct Handles {
+        graph::BufferHandle counts, status;
+    };
+    Handles import_into(graph::FrameGraph& graph);
+    void end_frame(const graph::FrameGraph& graph);
+    // After a frame (waited for).
+    rt::Result<uint32_t> read_status(vk::Context& ctx) const;
+    rt::Result<std::vector<uint32_t>> read_counts(vk::Context& ctx) const;
+
+private:
+    vk::Buffer counts_, status_;
+    uint32_t max_levels_ = 0;
+    graph::ResourceState states_[2];
+    Handles handles_;
+};
+
+// Changed VPLs: shared::Vpl[count] at `offset` bytes of `vpls` (valid or not; invalid ones are skipped as the
+// build skips them).
+struct LghChange {
+    graph::BufferHandle vpls;
+    VkDeviceSize offset = 0;
+    uint32_t count = 0;
+};
+
+struct LghUpdateInput {
+    LghChange removed, added;   // removed: VPLs of the hierarchy as they were added; a moved VPL is one of each
+    uint32_t vpl_count = 0;     // VPL slots read after the change, valid or not (the header's vpl_count)
+    // The grid's headroom (from the header of the build for updates): shared::lgh_update_max_valid(valid) VPLs of
+    // flux up to 2 x its largest flux.
+    uint32_t max_valid = 0;
+    float max_flux = 0.0f;
+};
+
+// Adds the update passes (above) for a storage built with LghGrid::Mode::update and its state. Errors: float sums,
+// a storage not built, an input buffer handle invalid.
+rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& graph, const LghEnv& env, const LghUpdateInput& input,
+                                      LghStorage& storage, LghUpdateState& state, const LghParams& params);
+
+// After add_lgh_build in the same graph (for updates): the per-cell counts of input's VPLs (pass lgh-update-counts).
+rt::Status add_lgh_update_counts(graph::FrameGraph& graph, const LghEnv& env, const LghInput& input,
+                                 const LghStorage& storage, const LghHandles& built, LghUpdateState& state);
+
+// What one build or update did.
+struct LghUpdateRun {
+    shared::LghHeader header{};
+    bool rebuilt = false;        // update(): it rebuilt instead (reason says why)
+    std::string reason;
+    uint32_t status = 0;         // the update's status word (k_update_*)
+    std::vector<graph::PassTiming> timings;   // the executed passes (a rebuild: the update's, then the build's)
+};
+
+// The GPU update outside a renderer's frame (tests, benchmarks; render/lgh/runner.h's counterpart): owns the
+// storage and state, executes one graph per call and reads the header and status back. update() rebuilds on a new
+// update grid of `all` when the status voids the update, and on the same grid when only the storage overflowed
+// (grown to 1.5 x the vertices needed first). The storage keeps the build's first capacity estimate unless it
+// overflows (no shrinking refit: the room is for the vertices updates add).
+class GpuLghUpdater {
+public:
+    GpuLghUpdater(vk::Context& ctx, passes::PipelineCache& pipelines, float margin = 0.25f)
+        : ctx_(ctx), pipelines_(pipelines), backend_(ctx), margin_(margin) {}
+
+    // Builds the hierarchy of vpls[0..min(count word, capacity)) on the update grid.
+    rt::Result<LghUpdateRun> build(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity);
+    // removed/added: shared::Vpl[n] buffers; all/all_count/all_capacity: the VPL set after the change.
+    rt::Result<LghUpdateRun> update(const vk::Buffer& removed, uint32_t n_removed, const vk::Buffer& added,
+                                    uint32_t n_added, const vk::Buffer& all, const vk::Buffer& all_count,
+                                    uint32_t all_capacity);
+
+    LghStorage& storage() { return storage_; }
+    const LghUpdateState& state() const { return state_; }
+    const shared::LghHeader& header() const { return header_; }
+    const LghParams& params() const { return params_; }
+
+private:
+    rt::Result<LghUpdateRun> build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
+                                        const LghGrid& grid);
+    // A build on `grid` (update: a new grid and headroom; given: the grid kept), the storage grown to 1.5 x the
+    // vertices it needed when it overflowed.
+    rt::Result<LghUpdateRun> build_on(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
+                                      const LghGrid& grid);
+    vk::Context& ctx_;
+    passes::PipelineCache& pipelines_;
+    graph::VulkanBackend backend_;
+    float margin_;
+    LghParams params_{BuildMode::gather, Accumulation::fixed64};
+    LghStorage storage_;
+    LghUpdateState state_;
+    shared::LghHeader header_{};
+    uint32_t max_valid_ = 0;   // the grid's headroom, from the last build
+    float max_flux_ = 0.0f;
+};
+
+}  // namespace render::lgh

@@ -1,0 +1,71 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_atomic_int64 : require
+// lgh-update-level1 (issue D1): invocation 8 j + o takes corner o of changed VPL j (removed[0..n_removed), then
+// added[0..n_added)) and adds its quantized contribution, negated for a removed VPL, to that level-1 vertex
+// with 64-bit integer atomics: fixed-point sums are exact and order-independent, so the result is bit for bit
+// the sum a fresh build gathers. It also flags the vertices that must be gathered again: at every level l >= 2
+// corner o of the VPL's level-l cell (a vertex's gathered sums depend only on the VPLs inside its 8 cells of its
+// level, so this is every vertex whose sums can change, and every vertex the new layout added). Fixed point only.
+layout(local_size_x = 64) in;
+#define LGH_FIXED 1
+#include "lgh/common.glsl"
+#include "lgh/sums.glsl"
+
+layout(push_constant, scalar) uniform Push {
+    uint64_t removed;
+    uint64_t added;
+    uint64_t bits;
+    uint64_t ranks;
+    uint64_t sums;
+    uint64_t dirty;       // uint per stored vertex: 1 = gather it again (levels >= 2)
+    uint n_removed;
+    uint n_added;
+} pc;
+
+void add(uint vi, LghFixed c) {
+    Int64Ref s = Int64Ref(pc.sums);
+    uint b = 20u * vi;
+    for (uint k = 0u; k < 4u; ++k) {
+        atomicAdd(s.v[b + k], c.s0[k]);
+        atomicAdd(s.v[b + 4u + k], c.s1[k]);
+    }
+    for (uint k = 0u; k < 3u; ++k) {
+        atomicAdd(s.v[b + 8u + k], c.s2[k]);
+        atomicAdd(s.v[b + 12u + k], c.s3[k]);
+        atomicAdd(s.v[b + 16u + k], c.s4[k]);
+    }
+}
+
+void main() {
+    uint t = linear_invocation_index();
+    uint j = t / 8u, o = t % 8u;
+    if (j >= pc.n_removed + pc.n_added) return;
+    bool removal = j < pc.n_removed;
+    // (Two loads, not a ?: of structs: glslang stores the buffer's struct type into the local one.)
+    Vpl v;
+    if (removal) v = VplRef(pc.removed).v[j];
+    else v = VplRef(pc.added).v[j - pc.n_removed];
+    if (!lgh_vpl_valid(v.position, v.flux)) return;
+    UintRef bits = UintRef(pc.bits);
+    UintRef ranks = UintRef(pc.ranks);
+    UintRef dirty = UintRef(pc.dirty);
+    uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);
+    for (uint l = 1u; l <= hdr.levels; ++l) {
+        LghLevel lv = hdr.level[l - 1u];
+        vec3 f;
+        uvec3 c = lgh_locate(v.position, hdr.origin, ldexp(hdr.inv_h1, 1 - int(l)), lv.res, f);
+        uint bit = lgh_level_bit(l, c + ob);
+        // A removed VPL's corner may have vanished with its cells (its sums were then exactly its own).
+        if (!lgh_bit_test(bits, bit)) continue;
+        uint vi = lgh_rank(bits, ranks, bit) - hdr.cells;
+        if (vi >= hdr.vertices) continue;
+        if (l > 1u) {
+            dirty.v[vi] = 1u;
+        } else {
+            LghFixed q = lgh_quantize(lgh_contribution(f, ob, v.flux, luminance(v.flux), v.normal), hdr.flux_exp,
+                                      hdr.weight_exp);
+            add(vi, removal ? lgh_fixed_negate(q) : q);
+        }
+    }
+}
