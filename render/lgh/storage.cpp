@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "render/vk/context.h"
 
@@ -111,6 +112,11 @@ void LghStorage::end_frame(const graph::FrameGraph& graph, bool rebuilt) {
         if (s.stage != 0) states_[i] = s;
     }
     if (rebuilt) built_ = true;
+}
+
+void LghStorage::swap_sums(vk::Buffer& other, graph::ResourceState& other_state) {
+    std::swap(sums_, other);
+    std::swap(states_[4], other_state);
 }
 
 rt::Result<shared::LghHeader> LghStorage::read_header(vk::Context& ctx) const {

@@ -80,6 +80,10 @@ public:
     // needed (+10 %) and returns true: the contents are gone, rebuild. Returns false when the storage fits.
     rt::Result<bool> fit(vk::Context& ctx, const shared::LghHeader& h);
 
+    // Exchanges the raw-sums buffer with `other` (same size) and their graph states: the dynamic update writes the
+    // re-laid-out sums into a second buffer instead of copying them aside (render/lgh/update.h).
+    void swap_sums(vk::Buffer& other, graph::ResourceState& other_state);
+
     const vk::Buffer& header() const { return header_; }
     const vk::Buffer& bits() const { return bits_; }
     const vk::Buffer& ranks() const { return ranks_; }

@@ -22,8 +22,7 @@ struct CellsPush {
     uint32_t max_levels;
 };
 struct MovePush {
-    uint64_t old_header, old_keys, old_sums, bits, ranks, sums;
-    uint32_t capacity;
+    uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
 };
 struct Level1Push {
     uint64_t removed, added, bits, ranks, sums, dirty;
@@ -52,10 +51,11 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
     return p;
 }
 
-// The update's transient scratch: the old header, keys and sums, the dirty flags, the compaction's flags and
-// the scans' partials.
+// The update's transient scratch: the old header, bitmap and ranks (copied before the cells change), the
+// dirty-cell bitmaps of levels 2..L, the compaction's flags and the scans' partials.
 struct UpdateScratch {
-    uint64_t old_header = 0, old_keys = 0, old_sums = 0, dirty = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
+    uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, flags = 0, flags_scan = 0,
+             bits_scan = 0, total = 0;
 };
 UpdateScratch update_scratch(const Plan& plan) {
     UpdateScratch s;
@@ -65,14 +65,20 @@ UpdateScratch update_scratch(const Plan& plan) {
         o += align256(std::max<uint64_t>(bytes, 4));
         return at;
     };
-    const uint64_t v = plan.vertices;
+    const uint64_t v = plan.vertices, words = uint64_t(plan.bitmap.total_words) + 1;
+    uint64_t dirty_bits = 0;   // cells of levels 2..L (of the most levels the storage holds)
+    for (uint32_t l = 2; l <= plan.max_levels; ++l) {
+        const uint64_t r = shared::lgh_level_res(plan.max_levels, l) - 1;
+        dirty_bits += r * r * r;
+    }
     s.old_header = take(sizeof(shared::LghHeader));
-    s.old_keys = take(v * 4);
-    s.old_sums = take(v * sums_bytes_per_vertex(Accumulation::fixed64));
-    s.dirty = take(v * 4);
+    s.old_bits = take(words * 4);
+    s.old_ranks = take(words * 4);
+    s.dirty_bytes = (dirty_bits + 31) / 32 * 4 + 4;
+    s.dirty = take(s.dirty_bytes);
     s.flags = take((v + 1) * 4);
     s.flags_scan = take(scan_scratch_bytes(v + 1));
-    s.bits_scan = take(scan_scratch_bytes(uint64_t(plan.bitmap.total_words) + 1));
+    s.bits_scan = take(scan_scratch_bytes(words));
     s.total = o;
     return s;
 }
@@ -93,6 +99,12 @@ std::string update_refusal(uint32_t status) {
 // --- LghUpdateState
 
 rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity) {
+    const uint64_t sums = std::max<uint64_t>(capacity.vertices, 1) * sums_bytes_per_vertex(Accumulation::fixed64);
+    if (!spare_ || spare_.size() != sums) {
+        GL_TRY_ASSIGN(spare_, vk::Buffer::create(ctx, {sums, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                       "lgh.update.sums"}));
+        spare_state_ = {};
+    }
     if (counts_ && max_levels_ == capacity.max_levels) return {};
     const uint64_t bytes = dense_cells(capacity.max_levels) * 4;
     if (bytes > (512ull << 20))
@@ -107,27 +119,33 @@ rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity
     return {};
 }
 
-LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph) {
-    const vk::Buffer* bufs[2] = {&counts_, &status_};
-    const char* names[2] = {"lgh.update.counts", "lgh.update.status"};
-    BufferHandle* out[2] = {&handles_.counts, &handles_.status};
-    for (int i = 0; i < 2; ++i) {
+LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph, bool with_spare) {
+    const vk::Buffer* bufs[3] = {&counts_, &status_, &spare_};
+    const char* names[3] = {"lgh.update.counts", "lgh.update.status", "lgh.update.sums"};
+    graph::ResourceState* states[3] = {&states_[0], &states_[1], &spare_state_};
+    BufferHandle* out[3] = {&handles_.counts, &handles_.status, &handles_.spare};
+    handles_ = {};
+    for (int i = 0; i < (with_spare ? 3 : 2); ++i) {
         graph::ImportedBuffer ib;
         ib.buffer = bufs[i]->handle();
         ib.size = bufs[i]->size();
-        ib.state = states_[i];
+        ib.state = *states[i];
         *out[i] = graph.import_buffer(names[i], ib);
     }
     return handles_;
 }
 
 void LghUpdateState::end_frame(const graph::FrameGraph& graph) {
-    const BufferHandle hs[2] = {handles_.counts, handles_.status};
-    for (int i = 0; i < 2; ++i) {
+    const BufferHandle hs[3] = {handles_.counts, handles_.status, handles_.spare};
+    graph::ResourceState* states[3] = {&states_[0], &states_[1], &spare_state_};
+    for (int i = 0; i < 3; ++i) {
+        if (!hs[i].valid()) continue;
         const graph::ResourceState s = graph.final_state(hs[i]);
-        if (s.stage != 0) states_[i] = s;
+        if (s.stage != 0) *states[i] = s;
     }
 }
+
+void LghUpdateState::swap_sums_with(LghStorage& storage) { storage.swap_sums(spare_, spare_state_); }
 
 rt::Result<uint32_t> LghUpdateState::read_status(vk::Context& ctx) const {
     uint32_t s = 0;
@@ -144,7 +162,7 @@ rt::Result<std::vector<uint32_t>> LghUpdateState::read_counts(vk::Context& ctx) 
 rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const LghInput& input,
                                  const LghStorage& storage, const LghHandles& built, LghUpdateState& state) {
     GL_TRY_ASSIGN(const UpdatePipelines up, fetch_update_pipelines(env.pipelines));
-    const LghUpdateState::Handles sh = state.import_into(g);
+    const LghUpdateState::Handles sh = state.import_into(g, false);
     struct Data {
         BufferHandle vpls, header, counts;
     };
@@ -190,13 +208,15 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     compact_plan.scratch.flags = us.flags;
     compact_plan.scratch.flags_scan = us.flags_scan;
 
+    if (state.spare_bytes() != storage.sums().size())
+        return rt::Error{"lgh update: the update state is not reserved for the storage's capacity"};
     LghHandles h = storage.import_into(g);
     h.rebuilt = false;
-    const LghUpdateState::Handles sh = state.import_into(g);
+    const LghUpdateState::Handles sh = state.import_into(g, true);
     vk::Context* ctx = &env.ctx;
     const VkBuffer header_buf = storage.header().handle();
     const LghUpdateInput in = input;
-    const uint64_t sums_bytes = uint64_t(cap.vertices) * sums_bytes_per_vertex(Accumulation::fixed64);
+    const uint64_t words_bytes = (uint64_t(plan.bitmap.total_words) + 1) * 4;
     const uint32_t n_changed = uint32_t(changed);
 
     // Changed-VPL addresses (0 for an empty span: the shaders then read none).
@@ -206,7 +226,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-cells
     struct CellsData {
-        BufferHandle removed, added, header, counts, status, bits;
+        BufferHandle removed, added, header, counts, status, bits, ranks, scratch;
     };
     const CellsData& cd = g.add_pass<CellsData>(
         "lgh-update-cells",
@@ -218,15 +238,23 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.counts = b.write(sh.counts, Access::storage_read_write_compute);
             d.status = b.write(sh.status, Access::storage_read_write_compute);   // cleared in the pass
             d.bits = b.write(h.bits, Access::storage_read_write_compute);
+            d.ranks = b.read(h.ranks, Access::storage_read_compute);             // copied aside
+            d.scratch = b.write(b.create_buffer("lgh.update.scratch", {us.total}), Access::storage_read_write_compute);
         },
         [=](graph::PassContext& pc, const CellsData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
-            const BufferHandle added = d.added.valid() ? d.added : d.removed;
-            CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
-                           r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.status)),
-                           in.removed.count, in.added.count, in.vpl_count, in.max_valid, in.max_flux, cap.max_levels};
+            const VkBuffer scratch = pc.buffer(d.scratch);
+            // The old layout, for the move: header, bitmap and ranks before the cells change.
+            r.copy(pc.buffer(d.header), 0, scratch, us.old_header, sizeof(shared::LghHeader));
+            r.copy(pc.buffer(d.bits), 0, scratch, us.old_bits, words_bytes);
+            r.copy(pc.buffer(d.ranks), 0, scratch, us.old_ranks, words_bytes);
             r.fill(pc.buffer(d.status), 0, 16, 0);
             r.barrier();
+            const BufferHandle added = d.added.valid() ? d.added : d.removed;
+            const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
+                                 r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)),
+                                 r.address(pc.buffer(d.status)), in.removed.count, in.added.count, in.vpl_count,
+                                 in.max_valid, in.max_flux, cap.max_levels};
             for (uint32_t mode = 0; mode < 3; ++mode) {
                 r.use(up.cells[mode], push);
                 if (mode == 2) r.groups(1);
@@ -236,11 +264,11 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
         });
     h.header = cd.header;
     h.bits = cd.bits;
-    BufferHandle counts = cd.counts, status = cd.status;
+    BufferHandle counts = cd.counts, status = cd.status, scratch = cd.scratch;
 
     // --- lgh-update-layout
     struct LayoutData {
-        BufferHandle header, bits, ranks, keys, sums, scratch, args;
+        BufferHandle header, bits, ranks, keys, old_sums, sums, scratch, args;
     };
     const LayoutData& ld = g.add_pass<LayoutData>(
         "lgh-update-layout",
@@ -249,32 +277,27 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.bits = b.write(h.bits, Access::storage_read_write_compute);
             d.ranks = b.write(h.ranks, Access::storage_read_write_compute);
             d.keys = b.write(h.keys, Access::storage_read_write_compute);
-            d.sums = b.write(h.sums, Access::storage_read_write_compute);
-            d.scratch = b.write(b.create_buffer("lgh.update.scratch", {us.total}), Access::storage_read_write_compute);
+            d.old_sums = b.read(h.sums, Access::storage_read_compute);
+            d.sums = b.write(sh.spare, Access::storage_write_compute);
+            d.scratch = b.write(scratch, Access::storage_read_write_compute);
             d.args = b.write(b.create_buffer("lgh.update.args", {k_args_bytes}), Access::storage_write_compute);
         },
         [=](graph::PassContext& pc, const LayoutData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
-            const VkBuffer scratch = pc.buffer(d.scratch);
-            const VkDeviceAddress sa = r.address(scratch);
-            r.copy(pc.buffer(d.header), 0, scratch, us.old_header, sizeof(shared::LghHeader));
-            r.copy(pc.buffer(d.keys), 0, scratch, us.old_keys, uint64_t(cap.vertices) * 4);
-            r.copy(pc.buffer(d.sums), 0, scratch, us.old_sums, sums_bytes);
-            r.barrier();
+            const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
             record_vertex_layout(r, pl, plan, sa + us.bits_scan, r.address(pc.buffer(d.args)), r.address(pc.buffer(d.bits)),
                                  r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)));
-            r.fill(pc.buffer(d.sums), 0, sums_bytes, 0);
-            r.barrier();
-            r.use(up.move, MovePush{sa + us.old_header, sa + us.old_keys, sa + us.old_sums, r.address(pc.buffer(d.bits)),
-                                    r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)), cap.vertices});
-            r.linear(cap.vertices);
+            r.use(up.move, MovePush{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks, r.address(pc.buffer(d.keys)),
+                                    r.address(pc.buffer(d.old_sums)), r.address(pc.buffer(d.sums))});
+            r.indirect(pc.buffer(d.args), k_args_all_vertices);
         });
     h.header = ld.header;
     h.bits = ld.bits;
     h.ranks = ld.ranks;
     h.keys = ld.keys;
-    h.sums = ld.sums;
-    BufferHandle scratch = ld.scratch, args = ld.args;
+    h.sums = ld.sums;   // the second buffer from here on
+    scratch = ld.scratch;
+    BufferHandle args = ld.args;
 
     // --- lgh-update-level1
     struct Level1Data {
@@ -296,12 +319,12 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             Recorder r(*ctx, pc.cmd(), header_buf);
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
             const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
-            r.fill(pc.buffer(d.scratch), us.dirty, uint64_t(cap.vertices) * 4, 0);
+            r.fill(pc.buffer(d.scratch), us.dirty, us.dirty_bytes, 0);
             r.barrier();
             r.use(up.level1, Level1Push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                                         r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
                                         r.address(pc.buffer(d.sums)), sa + us.dirty, in.removed.count, in.added.count});
-            r.linear(uint64_t(n_changed) * 8);
+            r.linear(n_changed);
         });
     h.sums = l1.sums;
     scratch = l1.scratch;
@@ -410,6 +433,17 @@ rt::Result<LghUpdateRun> GpuLghUpdater::build_on(const vk::Buffer& vpls, const v
         again.timings.insert(again.timings.begin(), run.timings.begin(), run.timings.end());
         run = std::move(again);
     }
+    // Room for the vertices updates add, without the 4x of a first guess (the update's layout and compaction
+    // passes cost per stored vertex of capacity): 1.5 x what the build needed.
+    if (uint64_t(storage_.capacity().vertices) > 2ull * run.header.required_vertices + 1024) {
+        LghCapacity c = storage_.capacity();
+        c.vertices = uint32_t(uint64_t(run.header.required_vertices) * 3 / 2 + 64);
+        GL_TRY(storage_.reserve(ctx_, c));
+        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
+        GL_TRY_ASSIGN(LghUpdateRun again, build_once(vpls, count, capacity, grid));
+        again.timings.insert(again.timings.begin(), run.timings.begin(), run.timings.end());
+        run = std::move(again);
+    }
     header_ = run.header;
     if (grid.mode == LghGrid::Mode::update) {
         max_valid_ = shared::lgh_update_max_valid(header_.valid_vpls);
@@ -459,6 +493,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
         GL_TRY_ASSIGN(graph::ExecuteResult ex, backend_.execute(g));
         storage_.end_frame(g, false);
         state_.end_frame(g);
+        state_.swap_sums_with(storage_);
         run.timings = std::move(ex.timings);
         GL_TRY_ASSIGN(run.header, storage_.read_header(ctx_));
         GL_TRY_ASSIGN(run.status, state_.read_status(ctx_));
@@ -472,6 +507,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
         LghCapacity c = storage_.capacity();
         c.vertices = uint32_t(std::min<uint64_t>(uint64_t(run.header.required_vertices) * 3 / 2 + 64, 0xffffffffu));
         GL_TRY(storage_.reserve(ctx_, c));
+        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
     }
     if (reason.empty()) {
         header_ = run.header;

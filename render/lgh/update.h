@@ -11,12 +11,14 @@
 // One update, as graph passes (none of them reads every VPL):
 //   lgh-update-cells     the changed VPLs' cell counts, the cells' occupancy bits, the header's VPL counts; the
 //                        status word flags what the update cannot take (below)
-//   lgh-update-layout    old keys, header and sums copied aside; vertex occupancy, ranks, per-level ranges and
-//                        keys laid out again from the cell bits (the build's dilation and scan, O(bitmap)); the
-//                        sums of every vertex still stored moved to its new index (O(vertices)), new ones zero
+//   lgh-update-layout    vertex occupancy, ranks, per-level ranges and keys laid out again from the cell bits
+//                        (the build's dilation and scan, O(bitmap)); every vertex of the new layout takes its sums
+//                        from its old index (old bitmap, ranks and header copied aside first: O(bitmap)) into
+//                        the second sums buffer, new ones zero (O(vertices))
 //   lgh-update-level1    each changed VPL's 8 corner contributions added (negated when removed) with int64
-//                        atomics; the vertices of levels >= 2 whose 8 cells hold a changed VPL flagged
-//   lgh-update-gather-<l> the flagged vertices of level l gathered again from level l-1 (the build's formula)
+//                        atomics; its cell marked at every level >= 2 (dirty-cell bitmaps)
+//   lgh-update-gather-<l> the vertices of level l next to a marked cell gathered again from level l-1 (the
+//                        build's formula)
 //   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))
 // Cost: O(changed VPLs) for the deltas, O(stored vertices + bitmap words) for the layout and the compaction;
 // the build's O(VPLs) bounds, sort and level-1 gather are what it saves.
@@ -43,25 +45,30 @@ inline constexpr uint32_t k_update_grid_refused = 8;
 // Why a status word voids an update ("" when it does not).
 std::string update_refusal(uint32_t status);
 
-// The update's persistent buffers beside an LghStorage: the per-cell VPL counts and the status word.
+// The update's persistent buffers beside an LghStorage: the per-cell VPL counts, the status word and a second
+// raw-sums buffer of the storage's size (the update writes the re-laid-out sums there; swap_sums_with() then
+// exchanges it with the storage's).
 class LghUpdateState {
 public:
-    // Sized for the storage's most levels (8^(max_levels - 1) cells).
+    // Sized for the storage's capacity: most levels (8^(max_levels - 1) cells) and vertices.
     rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
-    uint64_t bytes() const { return counts_.size() + status_.size(); }
+    uint64_t bytes() const { return counts_.size() + status_.size() + spare_.size(); }
+    uint64_t spare_bytes() const { return spare_.size(); }
     struct Handles {
-        graph::BufferHandle counts, status;
+        graph::BufferHandle counts, status, spare;
     };
-    Handles import_into(graph::FrameGraph& graph);
+    Handles import_into(graph::FrameGraph& graph, bool with_spare);
     void end_frame(const graph::FrameGraph& graph);
+    // After an update's frame executed (and end_frame): the storage takes the new sums, this keeps the old buffer.
+    void swap_sums_with(LghStorage& storage);
     // After a frame (waited for).
     rt::Result<uint32_t> read_status(vk::Context& ctx) const;
     rt::Result<std::vector<uint32_t>> read_counts(vk::Context& ctx) const;
 
 private:
-    vk::Buffer counts_, status_;
+    vk::Buffer counts_, status_, spare_;
     uint32_t max_levels_ = 0;
-    graph::ResourceState states_[2];
+    graph::ResourceState states_[2], spare_state_;
     Handles handles_;
 };
 
@@ -82,8 +89,9 @@ struct LghUpdateInput {
     float max_flux = 0.0f;
 };
 
-// Adds the update passes (above) for a storage built with LghGrid::Mode::update and its state. Errors: float sums,
-// a storage not built, an input buffer handle invalid.
+// Adds the update passes (above) for a storage built with LghGrid::Mode::update and its state (reserved for the
+// storage's capacity). After the frame: storage.end_frame(graph, false), state.end_frame(graph),
+// state.swap_sums_with(storage). Errors: float sums, a storage not built, an input buffer handle invalid.
 rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& graph, const LghEnv& env, const LghUpdateInput& input,
                                       LghStorage& storage, LghUpdateState& state, const LghParams& params);
 

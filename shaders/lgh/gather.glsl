@@ -2,9 +2,13 @@
 // neighbours 2V + k of level l-1 with the restriction weights and re-centring of lgh_restrict (in fixed point,
 // lgh_fixed_restrict). Applied level after level this is exactly the gather from level 1 with the level-l
 // hat weights w_V(u) (= scattering every VPL into level l); 27 reads a vertex, 27 loop iterations.
-// With LGH_GATHER_DIRTY (lgh-update-gather-<l>, issue D1) only the vertices flagged in `dirty` are gathered.
+// With LGH_GATHER_DIRTY (lgh-update-gather-<l>, issue D1) only the vertices next to a cell marked in the dirty-cell
+// bitmaps (lgh/update_dirty.glsl) are gathered.
 layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
+#ifdef LGH_GATHER_DIRTY
+#include "lgh/update_dirty.glsl"
+#endif
 
 layout(push_constant, scalar) uniform Push {
     uint64_t bits;
@@ -24,10 +28,11 @@ void main() {
     if (i >= lv.count) return;
     LghLevel fl = hdr.level[pc.level - 2u];
     uint vi = lv.first + i;
+    uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
 #ifdef LGH_GATHER_DIRTY
-    if (UintRef(pc.dirty).v[vi] == 0u) return;
+    if (!lgh_dirty_vertex(pc.dirty, pc.level, v)) return;
 #endif
-    ivec3 v2 = 2 * ivec3(lgh_unpack_vertex(UintRef(pc.keys).v[vi]));
+    ivec3 v2 = 2 * ivec3(v);
     UintRef bits = UintRef(pc.bits);
     UintRef ranks = UintRef(pc.ranks);
     LghAcc acc = lgh_acc_zero();

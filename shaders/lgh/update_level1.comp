@@ -1,16 +1,18 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_atomic_int64 : require
-// lgh-update-level1 (issue D1): invocation 8 j + o takes corner o of changed VPL j (removed[0..n_removed), then
-// added[0..n_added)) and adds its quantized contribution, negated for a removed VPL, to that level-1 vertex
+// lgh-update-level1 (issue D1): invocation j takes changed VPL j (removed[0..n_removed), then added[0..n_added))
+// and adds each of its 8 corner contributions, quantized and negated for a removed VPL, to that level-1 vertex
 // with 64-bit integer atomics: fixed-point sums are exact and order-independent, so the result is bit for bit
-// the sum a fresh build gathers. It also flags the vertices that must be gathered again: at every level l >= 2
-// corner o of the VPL's level-l cell (a vertex's gathered sums depend only on the VPLs inside its 8 cells of its
-// level, so this is every vertex whose sums can change, and every vertex the new layout added). Fixed point only.
+// the sum a fresh build gathers. It also marks the VPL's cell at every level l >= 2 in that level's dirty-cell
+// bitmap: a vertex's gathered sums depend only on the VPLs inside its 8 cells of its level, so the vertices next
+// to a marked cell are every vertex whose sums can change (and every vertex the new layout added); the
+// lgh-update-gather-<l> passes gather those again. Fixed point only.
 layout(local_size_x = 64) in;
 #define LGH_FIXED 1
 #include "lgh/common.glsl"
 #include "lgh/sums.glsl"
+#include "lgh/update_dirty.glsl"
 
 layout(push_constant, scalar) uniform Push {
     uint64_t removed;
@@ -18,7 +20,7 @@ layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint64_t ranks;
     uint64_t sums;
-    uint64_t dirty;       // uint per stored vertex: 1 = gather it again (levels >= 2)
+    uint64_t dirty;       // dirty-cell bitmaps of levels 2..L (update_dirty.glsl)
     uint n_removed;
     uint n_added;
 } pc;
@@ -38,8 +40,7 @@ void add(uint vi, LghFixed c) {
 }
 
 void main() {
-    uint t = linear_invocation_index();
-    uint j = t / 8u, o = t % 8u;
+    uint j = linear_invocation_index();
     if (j >= pc.n_removed + pc.n_added) return;
     bool removal = j < pc.n_removed;
     // (Two loads, not a ?: of structs: glslang stores the buffer's struct type into the local one.)
@@ -49,23 +50,20 @@ void main() {
     if (!lgh_vpl_valid(v.position, v.flux)) return;
     UintRef bits = UintRef(pc.bits);
     UintRef ranks = UintRef(pc.ranks);
-    UintRef dirty = UintRef(pc.dirty);
-    uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);
-    for (uint l = 1u; l <= hdr.levels; ++l) {
-        LghLevel lv = hdr.level[l - 1u];
-        vec3 f;
-        uvec3 c = lgh_locate(v.position, hdr.origin, ldexp(hdr.inv_h1, 1 - int(l)), lv.res, f);
-        uint bit = lgh_level_bit(l, c + ob);
+    LghLevel l1 = hdr.level[0];
+    vec3 f;
+    uvec3 c = lgh_locate(v.position, hdr.origin, hdr.inv_h1, l1.res, f);
+    float lum = luminance(v.flux);
+    for (uint o = 0u; o < 8u; ++o) {
+        uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);
+        uint bit = lgh_level_bit(1u, c + ob);
         // A removed VPL's corner may have vanished with its cells (its sums were then exactly its own).
         if (!lgh_bit_test(bits, bit)) continue;
         uint vi = lgh_rank(bits, ranks, bit) - hdr.cells;
         if (vi >= hdr.vertices) continue;
-        if (l > 1u) {
-            dirty.v[vi] = 1u;
-        } else {
-            LghFixed q = lgh_quantize(lgh_contribution(f, ob, v.flux, luminance(v.flux), v.normal), hdr.flux_exp,
-                                      hdr.weight_exp);
-            add(vi, removal ? lgh_fixed_negate(q) : q);
-        }
+        LghFixed q = lgh_quantize(lgh_contribution(f, ob, v.flux, lum, v.normal), hdr.flux_exp, hdr.weight_exp);
+        add(vi, removal ? lgh_fixed_negate(q) : q);
     }
+    // Level-l cells nest: the level-l cell of a point is its level-1 cell >> (l - 1), clamping included.
+    for (uint l = 2u; l <= hdr.levels; ++l) lgh_dirty_mark(pc.dirty, l, c >> (l - 1u));
 }

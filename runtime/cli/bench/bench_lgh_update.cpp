@@ -1,26 +1,38 @@
-// `gridlight bench lgh-update` (issue D1): the dynamic LGH update against a full rebuild, on the CPU mirror
-// (render/cpu/lgh_update.h, TBB; the GPU update is not built yet). Synthetic room VPLs (render/lgh/synthetic.h,
-// seed 7), 1M of them (--quick: 100K; --set vpl.count=N another count); 0.1 %, 1 % and 10 % of them changed in
-// two patterns, in one run:
+// `gridlight bench lgh-update` (issue D1): the dynamic LGH update against a full rebuild, on the GPU
+// (render/lgh/update.h) and on the CPU mirror (render/cpu/lgh_update.h, TBB), in one run. Synthetic room VPLs
+// (render/lgh/synthetic.h, seed 7), 1M of them (--quick: 100K; --set vpl.count=N another count); 0.1 %, 1 % and
+// 10 % of them changed in two patterns:
 //   coherent   the VPLs nearest to one point (the bounces of one moving light among many), moved 5 cm;
 //   scattered  VPLs drawn at random over the room, moved 5 cm.
 // Each timed update moves its VPLs and the next moves them back, so every repetition starts from the same set.
-// Times: medians of --reps after a warm-up, host wall clock. Figures: cpu_update_vs_rebuild_<p>_<pattern> =
-// update time / rebuild time (the rebuild: the mirror's fixed-point build of the same VPLs on the same grid; the
-// updater's own first build, which also fills its maps, beside it), the level-1 vertices the
-// update touched, whether it kept the arrays' layout, and that the result equals a fresh build bit for bit.
+// GPU times: the frame graph's per-pass timings summed over the update's passes (lavapipe: host clock around one
+// submission per pass); the rebuild it replaces is the fixed-point gather build of the same VPLs on the same grid
+// (LghGrid::Mode::given); medians of --reps after a warm-up. The changed VPLs are uploaded before, untimed (in a
+// renderer they are the regenerated slots, already on the device). Figures: update_vs_rebuild_<p>_<pattern> =
+// GPU update / GPU rebuild; cpu_update_vs_rebuild_<p>_<pattern> the same on the CPU (host wall clock). Rows: the
+// update's passes, whether the cell occupancy changed, whether it rebuilt, and that the result equals a fresh
+// build bit for bit.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <random>
 
 #include "render/cpu/lgh_update.h"
+#include "render/lgh/runner.h"
 #include "render/lgh/synthetic.h"
+#include "render/lgh/update.h"
+#include "render/passes/pipeline_cache.h"
+#include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
 
 namespace {
 
 using render::cpu::CpuLghUpdater;
+namespace lgh = render::lgh;
+namespace vk = render::vk;
+
+const char* pct_name(double fraction) { return fraction == 0.001 ? "0.1pct" : fraction == 0.01 ? "1pct" : "10pct"; }
 
 // The indices of `n` VPLs: the nearest to a VPL picked at random (coherent), or drawn at random (scattered).
 std::vector<size_t> pick(const std::vector<shared::Vpl>& vpls, size_t n, bool coherent, std::mt19937& rng) {
@@ -55,11 +67,7 @@ bool same_as_fresh(const CpuLghUpdater& up, const std::vector<shared::Vpl>& vpls
     return std::memcmp(a.lights.data(), f->lights.data(), a.lights.size() * sizeof(shared::GridLight)) == 0;
 }
 
-rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report) {
-    report.device = "CPU mirror (TBB)";
-    const uint32_t n = args.settings.is_set("vpl.count") ? uint32_t(args.settings.integer("vpl.count"))
-                                                          : (args.quick ? 100000u : 1000000u);
-    const int reps = std::max(1, args.repetitions);
+rt::Status cpu_part(uint32_t n, int reps, cli::BenchReport& report) {
     std::vector<shared::Vpl> vpls = render::lgh::synthetic_room_vpls(n, 7);
     GL_TRY_ASSIGN(CpuLghUpdater up, CpuLghUpdater::build(vpls));
     rt::Status failed;
@@ -104,10 +112,11 @@ rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report
             GL_TRY(failed);
             if (sign < 0.0f) step();   // an odd number of steps: move them back (untimed)
             GL_TRY(failed);
-            const std::string pct = fraction == 0.001 ? "0.1pct" : fraction == 0.01 ? "1pct" : "10pct";
+            const std::string pct = pct_name(fraction);
             const std::string name = std::string(coherent ? "coherent" : "scattered");
             report.figure(rt::str("cpu_update_vs_rebuild_", pct, "_", name), update_ms / rebuild_ms);
-            report.rows.push_back(cli::BenchRow{{"pattern", name},
+            report.rows.push_back(cli::BenchRow{{"device", "cpu"},
+                                                {"pattern", name},
                                                 {"changed_vpls", double(count)},
                                                 {"update_ms", update_ms},
                                                 {"rebuild_ms", rebuild_ms},
@@ -118,14 +127,149 @@ rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report
                                                 {"equals_fresh_build", same_as_fresh(up, vpls) ? 1.0 : 0.0}});
         }
     }
-    report.notes.push_back(rt::str("synthetic room VPLs (seed 7), ", n, "; fixed point; CPU mirror of the update (the GPU "
-                                   "update of issue D1 is not built); host wall clock, medians of ", reps,
-                                   " updates, each moving the changed VPLs 5 cm (and the next back)"));
+    report.notes.push_back(rt::str("CPU: synthetic room VPLs (seed 7), ", n, "; fixed point; host wall clock, medians "
+                                   "of ", reps, " updates, each moving the changed VPLs 5 cm (and the next back)"));
     return {};
 }
 
-GL_REGISTER_BENCH("lgh-update", "dynamic LGH update vs rebuild on the CPU mirror, 0.1/1/10 % of 1M VPLs changed, "
-                                "coherent and scattered (issue D1)",
+// What a GPU storage holds, downloaded: header (less the build's heavy-cell statistics), keys, sums, lights.
+struct GpuSnapshot {
+    shared::LghHeader header{};
+    std::vector<uint32_t> keys;
+    std::vector<shared::LghFixed> sums;
+    std::vector<shared::GridLight> lights;
+};
+rt::Result<GpuSnapshot> snapshot(vk::Context& ctx, const lgh::LghStorage& storage) {
+    GpuSnapshot s;
+    GL_TRY_ASSIGN(s.header, storage.read_header(ctx));
+    GL_TRY_ASSIGN(s.keys, storage.read_keys(ctx, s.header));
+    GL_TRY_ASSIGN(s.sums, storage.read_fixed(ctx, s.header));
+    GL_TRY_ASSIGN(s.lights, storage.read_lights(ctx, s.header));
+    s.header.heavy_vertices = s.header.heavy_chunks = 0;
+    return s;
+}
+bool same(const GpuSnapshot& a, const GpuSnapshot& b) {
+    return std::memcmp(&a.header, &b.header, sizeof(a.header)) == 0 && a.keys == b.keys &&
+           a.sums.size() == b.sums.size() &&
+           std::memcmp(a.sums.data(), b.sums.data(), a.sums.size() * sizeof(shared::LghFixed)) == 0 &&
+           a.lights.size() == b.lights.size() &&
+           std::memcmp(a.lights.data(), b.lights.data(), a.lights.size() * sizeof(shared::GridLight)) == 0;
+}
+double total_ms(const std::vector<render::graph::PassTiming>& t) {
+    double ms = 0;
+    for (const auto& p : t) ms += p.gpu_ms;
+    return ms;
+}
+
+rt::Status gpu_part(uint32_t n, int reps, cli::BenchReport& report) {
+    GL_TRY_ASSIGN(auto ctx, vk::Context::create({}));
+    report.device = ctx->info().describe() + "; CPU mirror (TBB)";
+    render::passes::PipelineCache cache(*ctx);
+    std::vector<shared::Vpl> vpls = lgh::synthetic_room_vpls(n, 7);
+    GL_TRY_ASSIGN(lgh::VplBuffers orig, lgh::upload_vpls(*ctx, vpls, n, n));
+    lgh::GpuLghUpdater up(*ctx, cache);
+    GL_TRY_ASSIGN(const lgh::LghUpdateRun first, up.build(orig.vpls, orig.count, n));
+    (void)first;
+    const shared::LghHeader grid = up.header();
+    // The rebuild an update replaces: the fixed-point gather build of every VPL on the same grid.
+    lgh::LghParams fixed;
+    fixed.accumulation = lgh::Accumulation::fixed64;
+    lgh::LghGrid given;
+    given.mode = lgh::LghGrid::Mode::given;
+    given.given = grid;
+    lgh::LghStorage fresh_storage;
+    lgh::LghRunner runner(*ctx, cache);
+    std::vector<double> rebuild, updater_build;
+    for (int r = 0; r <= reps; ++r) {
+        GL_TRY_ASSIGN(const lgh::LghRun run, runner.build(orig.vpls, orig.count, n, fresh_storage, fixed, given));
+        if (r > 0) rebuild.push_back(total_ms(run.timings));
+    }
+    const double rebuild_ms = cli::median(rebuild);
+    report.figure("rebuild_ms", rebuild_ms);
+    report.figure("level1_vertices", grid.level[0].count);
+
+    std::mt19937 rng(11);
+    const glm::vec3 offset(0.05f, 0.0f, 0.03f);   // 5 cm in a 10 m room
+    for (const double fraction : {0.001, 0.01, 0.1}) {
+        for (const bool coherent : {true, false}) {
+            const size_t count = std::max<size_t>(1, size_t(std::llround(fraction * double(n))));
+            const std::vector<size_t> idx = pick(vpls, count, coherent, rng);
+            std::vector<shared::Vpl> at_rest(count), moved_set(count), moved_all = vpls;
+            for (size_t j = 0; j < count; ++j) {
+                at_rest[j] = vpls[idx[j]];
+                moved_all[idx[j]].position += offset;
+                moved_set[j] = moved_all[idx[j]];
+            }
+            GL_TRY_ASSIGN(lgh::VplBuffers a, lgh::upload_vpls(*ctx, at_rest, uint32_t(count), uint32_t(count)));
+            GL_TRY_ASSIGN(lgh::VplBuffers b, lgh::upload_vpls(*ctx, moved_set, uint32_t(count), uint32_t(count)));
+            GL_TRY_ASSIGN(lgh::VplBuffers moved, lgh::upload_vpls(*ctx, moved_all, n, n));
+            std::vector<double> ms;
+            std::map<std::string, std::vector<double>> passes;
+            bool there = false, rebuilt = false;
+            uint32_t layout_changes = 0;
+            for (int r = 0; r <= reps; ++r) {   // r = 0: warm-up
+                const lgh::VplBuffers& removed = there ? b : a;
+                const lgh::VplBuffers& added = there ? a : b;
+                const lgh::VplBuffers& after = there ? orig : moved;
+                GL_TRY_ASSIGN(const lgh::LghUpdateRun run,
+                              up.update(removed.vpls, uint32_t(count), added.vpls, uint32_t(count), after.vpls, after.count, n));
+                there = !there;
+                rebuilt |= run.rebuilt;
+                layout_changes += (run.status & lgh::k_update_layout_changed) ? 1 : 0;
+                if (r == 0) continue;
+                ms.push_back(total_ms(run.timings));
+                for (const auto& t : run.timings) {
+                    std::string key = t.name.rfind("lgh-update-gather-", 0) == 0 ? "lgh-update-gather" : t.name;
+                    passes[key].resize(size_t(r), 0.0);
+                    passes[key][size_t(r) - 1] += t.gpu_ms;
+                }
+            }
+            // Bit-identical to a fresh build of the VPLs as they are now, on the same grid.
+            GL_TRY_ASSIGN(const lgh::LghRun check, runner.build(there ? moved.vpls : orig.vpls, there ? moved.count : orig.count,
+                                                                n, fresh_storage, fixed, given));
+            (void)check;
+            GL_TRY_ASSIGN(const GpuSnapshot s_up, snapshot(*ctx, up.storage()));
+            GL_TRY_ASSIGN(const GpuSnapshot s_fresh, snapshot(*ctx, fresh_storage));
+            if (there) {   // move them back (untimed), so the next configuration starts from `vpls`
+                GL_TRY_ASSIGN(const lgh::LghUpdateRun back,
+                              up.update(b.vpls, uint32_t(count), a.vpls, uint32_t(count), orig.vpls, orig.count, n));
+                rebuilt |= back.rebuilt;
+            }
+            const double update_ms = cli::median(ms);
+            const std::string pct = pct_name(fraction);
+            const std::string name = coherent ? "coherent" : "scattered";
+            report.figure(rt::str("update_vs_rebuild_", pct, "_", name), update_ms / rebuild_ms);
+            cli::BenchRow row{{"device", "gpu"},
+                              {"pattern", name},
+                              {"changed_vpls", double(count)},
+                              {"update_ms", update_ms},
+                              {"rebuild_ms", rebuild_ms}};
+            for (const auto& [pass, v] : passes) row.emplace_back(pass + "_ms", cli::median(v));
+            row.emplace_back("occupancy_changed_updates", double(layout_changes));
+            row.emplace_back("updates", double(reps + 1));
+            row.emplace_back("rebuilt", rebuilt ? 1.0 : 0.0);
+            row.emplace_back("equals_fresh_build", same(s_up, s_fresh) ? 1.0 : 0.0);
+            report.rows.push_back(std::move(row));
+        }
+    }
+    report.notes.push_back(rt::str("GPU: synthetic room VPLs (seed 7), ", n, "; fixed point; per-pass frame-graph timings "
+                                   "summed, medians of ", reps, " updates (each moving the changed VPLs 5 cm, the next "
+                                   "back) after a warm-up; rebuild = the fixed-point gather build on the same grid"));
+    return {};
+}
+
+rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report) {
+    const uint32_t n = args.settings.is_set("vpl.count") ? uint32_t(args.settings.integer("vpl.count"))
+                                                          : (args.quick ? 100000u : 1000000u);
+    if (n < 1000) return rt::Error{rt::str("bench lgh-update: vpl.count ", n, " (at least 1000)")};
+    const int reps = std::max(1, args.repetitions);
+    GL_TRY(gpu_part(n, reps, report));
+    GL_TRY(cpu_part(n, reps, report));
+    return {};
+}
+
+GL_REGISTER_BENCH("lgh-update", "dynamic LGH update vs rebuild on the GPU and the CPU mirror, 0.1/1/10 % of 1M VPLs "
+                                "changed, coherent and scattered (issue D1)",
                   bench_lgh_update);
 
 }  // namespace

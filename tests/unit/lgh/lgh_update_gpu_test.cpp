@@ -92,7 +92,7 @@ TEST_F(LghUpdateGpu, RandomChangesEqualAFreshBuildAndTheCpuUpdaterBitForBit) {
         EXPECT_EQ(lgh_test::compare(updated(up), cpu->lgh(), 0.0), "") << "the CPU updater's grid and sums";
 
         std::vector<shared::Vpl> removed, added;
-        uint32_t layout_changes = 0;
+        uint32_t layout_changes = 0, in_place = 0;
         for (int step = 0; step < 10; ++step) {
             lgh_test::random_change(rng, vpls, removed, added, lo, hi, emitters);
             ASSERT_LE(vpls.size(), capacity);
@@ -101,7 +101,12 @@ TEST_F(LghUpdateGpu, RandomChangesEqualAFreshBuildAndTheCpuUpdaterBitForBit) {
             const render::vk::Buffer rb = upload(removed), ab = upload(added);
             auto st = up.update(rb, uint32_t(removed.size()), ab, uint32_t(added.size()), next->vpls, next->count, capacity);
             ASSERT_TRUE(st.ok()) << st.error().message;
-            EXPECT_FALSE(st->rebuilt) << st->reason;
+            // Only the storage may be too small for the vertices the changes add (it then grows and rebuilds on the
+            // same grid); small changes inside the margin never need another grid.
+            if (st->rebuilt) {
+                EXPECT_NE(st->reason.find("vertices, the storage holds"), std::string::npos) << st->reason;
+            }
+            in_place += st->rebuilt ? 0 : 1;
             layout_changes += (st->status & render::lgh::k_update_layout_changed) ? 1 : 0;
             const std::string when = rt::str("seed ", seed, " step ", step);
             expect_fresh(up, vpls, when);
@@ -109,6 +114,7 @@ TEST_F(LghUpdateGpu, RandomChangesEqualAFreshBuildAndTheCpuUpdaterBitForBit) {
             ASSERT_TRUE(cs.ok()) << cs.error().message;
             EXPECT_EQ(lgh_test::compare(updated(up), cpu->lgh(), 0.0), "") << when << ": GPU vs CPU update";
         }
+        EXPECT_GE(in_place, 8u) << "the storage's room (1.5x) takes most changes";
         EXPECT_GT(layout_changes, 0u) << "moves occupy and empty cells";
         EXPECT_LT(layout_changes, 10u) << "dimming keeps the occupancy";
 
