@@ -336,7 +336,8 @@ void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAd
 }
 
 void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
-                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys) {
+                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
+                          bool enumerate) {
     for (uint32_t l = 1; l <= plan.max_levels; ++l) {
         r.use(pl.dilate, DilatePush{bits, l});
         r.linear(plan.level_words[l - 1]);
@@ -346,6 +347,7 @@ void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, Vk
     r.use(pl.finalize, FinalizePush{ranks, args, plan.vertices, plan.max_groups_x});
     r.groups(1);
     r.barrier();
+    if (!enumerate) return;
     const uint32_t vertex_words = plan.bitmap.total_words - plan.bitmap.cell_words;
     r.use(pl.enumerate, EnumeratePush{bits, ranks, keys, vertex_words, plan.vertices});
     r.linear(vertex_words);

@@ -105,11 +105,12 @@ void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAd
                   VkDeviceAddress scratch, VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks,
                   VkDeviceAddress keys, bool gather);
 // The vertex occupancy of every level dilated from the level-1 cell bits, the ranks, the header's per-level
-// ranges and the indirect arguments (finalize), the vertex keys; scan_scratch holds
-// scan_scratch_bytes(total_words + 1). Part of record_cells; the dynamic update (update.cpp) lays a changed cell
-// occupancy out with it. Ends with a barrier.
+// ranges and the indirect arguments (finalize), and with `enumerate` the vertex keys (enumerate.comp);
+// scan_scratch holds scan_scratch_bytes(total_words + 1). Part of record_cells; the dynamic update (update.cpp)
+// lays a changed cell occupancy out with it (enumerating with its own shader). Ends with a barrier.
 void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
-                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys);
+                          VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
+                          bool enumerate = true);
 void record_level1(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scratch, VkBuffer args_buffer,
                    VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
                    VkDeviceAddress sums, uint32_t chunk);

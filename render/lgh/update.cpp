@@ -19,14 +19,14 @@ struct CellsPush {
     uint64_t removed, added, counts, bits, state;
     uint32_t n_removed, n_added, vpl_count, max_valid;
     float max_flux;
-    uint32_t max_levels;
+    uint32_t max_levels, paired;
 };
 struct MovePush {
     uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
 };
 struct Level1Push {
     uint64_t removed, added, bits, ranks, sums, dirty;
-    uint32_t n_removed, n_added;
+    uint32_t n_removed, n_added, paired;
 };
 struct GatherDirtyPush {
     uint64_t bits, ranks, keys, sums, dirty;
@@ -182,7 +182,7 @@ rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const 
             r.fill(pc.buffer(d.counts), 0, VK_WHOLE_SIZE, 0);
             r.barrier();
             r.use(up.cells[3], CellsPush{r.address(pc.buffer(d.vpls)) + vpl_offset, 0, r.address(pc.buffer(d.counts)), 0,
-                                         r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0});
+                                         r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0, 0});
             r.linear(capacity);
         });
     return {};
@@ -196,6 +196,9 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     if ((input.removed.count && !input.removed.vpls.valid()) || (input.added.count && !input.added.vpls.valid()))
         return rt::Error{"lgh update: a changed-VPL buffer handle is invalid"};
     const uint64_t changed = uint64_t(input.removed.count) + input.added.count;
+    if (input.paired && input.removed.count != input.added.count)
+        return rt::Error{rt::str("lgh update: paired changes need as many added as removed VPLs (", input.removed.count,
+                                 " removed, ", input.added.count, " added)")};
     if (changed * 8 > 0xffffffffull) return rt::Error{rt::str("lgh update: ", changed, " changed VPLs (at most 2^29)")};
     const uint32_t max_bins = sort_max_bins(env.ctx.info().limits.maxComputeSharedMemorySize);
     GL_TRY_ASSIGN(const Pipelines pl, fetch_pipelines(env.pipelines, Accumulation::fixed64, max_bins));
@@ -254,7 +257,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                                  r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)),
                                  r.address(pc.buffer(d.status)), in.removed.count, in.added.count, in.vpl_count,
-                                 in.max_valid, in.max_flux, cap.max_levels};
+                                 in.max_valid, in.max_flux, cap.max_levels, in.paired ? 1u : 0u};
             for (uint32_t mode = 0; mode < 3; ++mode) {
                 r.use(up.cells[mode], push);
                 if (mode == 2) r.groups(1);
@@ -323,37 +326,39 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.barrier();
             r.use(up.level1, Level1Push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                                         r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
-                                        r.address(pc.buffer(d.sums)), sa + us.dirty, in.removed.count, in.added.count});
-            r.linear(n_changed);
+                                        r.address(pc.buffer(d.sums)), sa + us.dirty, in.removed.count, in.added.count,
+                                        in.paired ? 1u : 0u});
+            r.linear(in.paired ? in.removed.count : n_changed);
         });
     h.sums = l1.sums;
     scratch = l1.scratch;
 
-    // --- lgh-update-gather-<l>
-    for (uint32_t l = 2; l <= cap.max_levels; ++l) {
-        struct GData {
-            BufferHandle header, args, bits, ranks, keys, sums, scratch;
-        };
-        const GData& gd = g.add_pass<GData>(
-            "lgh-update-gather-" + std::to_string(l),
-            [&](graph::Builder& b, GData& d) {
-                d.header = b.read(h.header, Access::storage_read_compute);
-                d.args = b.read(args, Access::indirect);
-                d.bits = b.read(h.bits, Access::storage_read_compute);
-                d.ranks = b.read(h.ranks, Access::storage_read_compute);
-                d.keys = b.read(h.keys, Access::storage_read_compute);
-                d.sums = b.write(h.sums, Access::storage_read_write_compute);
-                d.scratch = b.read(scratch, Access::storage_read_compute);
-            },
-            [=](graph::PassContext& pc, const GData& d) {
-                Recorder r(*ctx, pc.cmd(), header_buf);
+    // --- lgh-update-gather: levels 2..L in turn (one pass: most levels gather only a few vertices)
+    struct GData {
+        BufferHandle header, args, bits, ranks, keys, sums, scratch;
+    };
+    const GData& gd = g.add_pass<GData>(
+        "lgh-update-gather",
+        [&](graph::Builder& b, GData& d) {
+            d.header = b.read(h.header, Access::storage_read_compute);
+            d.args = b.read(args, Access::indirect);
+            d.bits = b.read(h.bits, Access::storage_read_compute);
+            d.ranks = b.read(h.ranks, Access::storage_read_compute);
+            d.keys = b.read(h.keys, Access::storage_read_compute);
+            d.sums = b.write(h.sums, Access::storage_read_write_compute);
+            d.scratch = b.read(scratch, Access::storage_read_compute);
+        },
+        [=](graph::PassContext& pc, const GData& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            for (uint32_t l = 2; l <= cap.max_levels; ++l) {
                 r.use(up.gather, GatherDirtyPush{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
                                                  r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
                                                  r.address(pc.buffer(d.scratch)) + us.dirty, l});
                 r.indirect(pc.buffer(d.args), l - 1);
-            });
-        h.sums = gd.sums;
-    }
+                r.barrier();
+            }
+        });
+    h.sums = gd.sums;
 
     // --- lgh-update-compact
     struct CData {
@@ -461,7 +466,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::build(const vk::Buffer& vpls, const vk::
 
 rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32_t n_removed, const vk::Buffer& added,
                                                uint32_t n_added, const vk::Buffer& all, const vk::Buffer& all_count,
-                                               uint32_t all_capacity) {
+                                               uint32_t all_capacity, bool paired) {
     if (!storage_.built()) return rt::Error{"lgh update: nothing built to update (GpuLghUpdater::build first)"};
     if (uint64_t(n_removed) * sizeof(shared::Vpl) > removed.size() || uint64_t(n_added) * sizeof(shared::Vpl) > added.size())
         return rt::Error{rt::str("lgh update: ", n_removed, " removed / ", n_added, " added VPLs exceed their buffers")};
@@ -485,6 +490,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
         in.added = added.handle() == removed.handle() ? LghChange{in.removed.vpls, 0, n_added}
                                                       : LghChange{g.import_buffer("lgh.update.added", ia), 0, n_added};
         in.vpl_count = vpl_count;
+        in.paired = paired;
         in.max_valid = max_valid_;
         in.max_flux = max_flux_;
         GL_TRY_ASSIGN(const LghHandles h, add_lgh_update(g, LghEnv{ctx_, pipelines_}, in, storage_, state_, params_));

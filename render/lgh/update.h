@@ -17,8 +17,8 @@
 //                        the second sums buffer, new ones zero (O(vertices))
 //   lgh-update-level1    each changed VPL's 8 corner contributions added (negated when removed) with int64
 //                        atomics; its cell marked at every level >= 2 (dirty-cell bitmaps)
-//   lgh-update-gather-<l> the vertices of level l next to a marked cell gathered again from level l-1 (the
-//                        build's formula)
+//   lgh-update-gather    level by level (2..L), the vertices next to a marked cell gathered again from the
+//                        level below (the build's formula)
 //   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))
 // Cost: O(changed VPLs) for the deltas, O(stored vertices + bitmap words) for the layout and the compaction;
 // the build's O(VPLs) bounds, sort and level-1 gather are what it saves.
@@ -83,13 +83,16 @@ struct LghChange {
 struct LghUpdateInput {
     LghChange removed, added;   // removed: VPLs of the hierarchy as they were added; a moved VPL is one of each
     uint32_t vpl_count = 0;     // VPL slots read after the change, valid or not (the header's vpl_count)
+    // added[i] replaces removed[i] (equal counts): a regenerated slot, a moved or re-coloured VPL. A pair within one
+    // level-1 cell then costs one difference per corner instead of a removal and an addition.
+    bool paired = false;
     // The grid's headroom (from the header of the build for updates): shared::lgh_update_max_valid(valid) VPLs of
     // flux up to 2 x its largest flux.
     uint32_t max_valid = 0;
     float max_flux = 0.0f;
 };
 
-// Adds the update passes (above) for a storage built with LghGrid::Mode::update and its state (reserved for the
+// Adds the update passes (above: lgh-update-cells, -layout, -level1, -gather, -compact) for a storage built with LghGrid::Mode::update and its state (reserved for the
 // storage's capacity). After the frame: storage.end_frame(graph, false), state.end_frame(graph),
 // state.swap_sums_with(storage). Errors: float sums, a storage not built, an input buffer handle invalid.
 rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& graph, const LghEnv& env, const LghUpdateInput& input,
@@ -120,10 +123,11 @@ public:
 
     // Builds the hierarchy of vpls[0..min(count word, capacity)) on the update grid.
     rt::Result<LghUpdateRun> build(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity);
-    // removed/added: shared::Vpl[n] buffers; all/all_count/all_capacity: the VPL set after the change.
+    // removed/added: shared::Vpl[n] buffers (paired: added[i] replaces removed[i], LghUpdateInput::paired);
+    // all/all_count/all_capacity: the VPL set after the change.
     rt::Result<LghUpdateRun> update(const vk::Buffer& removed, uint32_t n_removed, const vk::Buffer& added,
                                     uint32_t n_added, const vk::Buffer& all, const vk::Buffer& all_count,
-                                    uint32_t all_capacity);
+                                    uint32_t all_capacity, bool paired = false);
 
     LghStorage& storage() { return storage_; }
     const LghUpdateState& state() const { return state_; }

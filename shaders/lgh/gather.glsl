@@ -2,7 +2,7 @@
 // neighbours 2V + k of level l-1 with the restriction weights and re-centring of lgh_restrict (in fixed point,
 // lgh_fixed_restrict). Applied level after level this is exactly the gather from level 1 with the level-l
 // hat weights w_V(u) (= scattering every VPL into level l); 27 reads a vertex, 27 loop iterations.
-// With LGH_GATHER_DIRTY (lgh-update-gather-<l>, issue D1) only the vertices next to a cell marked in the dirty-cell
+// With LGH_GATHER_DIRTY (lgh-update-gather, issue D1) only the vertices next to a cell marked in the dirty-cell
 // bitmaps (lgh/update_dirty.glsl) are gathered.
 layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"

@@ -25,6 +25,7 @@ layout(push_constant, scalar) uniform Push {
     uint max_valid;       // the exponents hold sums of this many VPLs ...
     float max_flux;       // ... of flux up to this
     uint max_levels;      // what the storage holds
+    uint paired;          // added[i] replaces removed[i]: a pair within one cell changes no count (MODE 0, 1)
 } pc;
 
 bool inside_root(vec3 p) {
@@ -60,6 +61,19 @@ void main() {
     if (removal) v = VplRef(pc.removed).v[i];
     else v = VplRef(pc.added).v[i - pc.n_removed];
     if (!lgh_vpl_valid(v.position, v.flux)) return;
+    if (MODE != 3u && pc.paired != 0u) {   // the pair's other VPL: same valid cell, nothing to count
+        uint k = removal ? i : i - pc.n_removed;
+        Vpl w;
+        if (removal) w = VplRef(pc.added).v[k];
+        else w = VplRef(pc.removed).v[k];
+        vec3 fv, fw;
+        if (lgh_vpl_valid(w.position, w.flux) && inside_root(v.position) && inside_root(w.position) &&
+            lgh_locate(v.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, fv) ==
+                lgh_locate(w.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, fw)) {
+            if (!removal && MODE == 0u && max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[0], 8u);
+            return;
+        }
+    }
     if (!inside_root(v.position)) {
         atomicOr(state.v[0], 1u);
         return;

@@ -8,7 +8,8 @@
 // GPU times: the frame graph's per-pass timings summed over the update's passes (lavapipe: host clock around one
 // submission per pass); the rebuild it replaces is the fixed-point gather build of the same VPLs on the same grid
 // (LghGrid::Mode::given); medians of --reps after a warm-up. The changed VPLs are uploaded before, untimed (in a
-// renderer they are the regenerated slots, already on the device). Figures: update_vs_rebuild_<p>_<pattern> =
+// renderer they are the regenerated slots, already on the device) and paired (added[i] replaces removed[i], as a
+// regenerated slot does). Figures: update_vs_rebuild_<p>_<pattern> =
 // GPU update / GPU rebuild; cpu_update_vs_rebuild_<p>_<pattern> the same on the CPU (host wall clock). Rows: the
 // update's passes, whether the cell occupancy changed, whether it rebuilt, and that the result equals a fresh
 // build bit for bit.
@@ -212,16 +213,16 @@ rt::Status gpu_part(uint32_t n, int reps, cli::BenchReport& report) {
                 const lgh::VplBuffers& added = there ? a : b;
                 const lgh::VplBuffers& after = there ? orig : moved;
                 GL_TRY_ASSIGN(const lgh::LghUpdateRun run,
-                              up.update(removed.vpls, uint32_t(count), added.vpls, uint32_t(count), after.vpls, after.count, n));
+                              up.update(removed.vpls, uint32_t(count), added.vpls, uint32_t(count), after.vpls, after.count, n,
+                                        true));
                 there = !there;
                 rebuilt |= run.rebuilt;
                 layout_changes += (run.status & lgh::k_update_layout_changed) ? 1 : 0;
                 if (r == 0) continue;
                 ms.push_back(total_ms(run.timings));
                 for (const auto& t : run.timings) {
-                    std::string key = t.name.rfind("lgh-update-gather-", 0) == 0 ? "lgh-update-gather" : t.name;
-                    passes[key].resize(size_t(r), 0.0);
-                    passes[key][size_t(r) - 1] += t.gpu_ms;
+                    passes[t.name].resize(size_t(r), 0.0);
+                    passes[t.name][size_t(r) - 1] += t.gpu_ms;
                 }
             }
             // Bit-identical to a fresh build of the VPLs as they are now, on the same grid.
@@ -232,7 +233,7 @@ rt::Status gpu_part(uint32_t n, int reps, cli::BenchReport& report) {
             GL_TRY_ASSIGN(const GpuSnapshot s_fresh, snapshot(*ctx, fresh_storage));
             if (there) {   // move them back (untimed), so the next configuration starts from `vpls`
                 GL_TRY_ASSIGN(const lgh::LghUpdateRun back,
-                              up.update(b.vpls, uint32_t(count), a.vpls, uint32_t(count), orig.vpls, orig.count, n));
+                              up.update(b.vpls, uint32_t(count), a.vpls, uint32_t(count), orig.vpls, orig.count, n, true));
                 rebuilt |= back.rebuilt;
             }
             const double update_ms = cli::median(ms);

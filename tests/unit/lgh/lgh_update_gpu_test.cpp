@@ -92,14 +92,19 @@ TEST_F(LghUpdateGpu, RandomChangesEqualAFreshBuildAndTheCpuUpdaterBitForBit) {
         EXPECT_EQ(lgh_test::compare(updated(up), cpu->lgh(), 0.0), "") << "the CPU updater's grid and sums";
 
         std::vector<shared::Vpl> removed, added;
-        uint32_t layout_changes = 0, in_place = 0;
+        uint32_t layout_changes = 0, in_place = 0, paired_steps = 0;
         for (int step = 0; step < 10; ++step) {
             lgh_test::random_change(rng, vpls, removed, added, lo, hi, emitters);
             ASSERT_LE(vpls.size(), capacity);
             auto next = render::lgh::upload_vpls(ctx(), vpls, uint32_t(vpls.size()), capacity);
             ASSERT_TRUE(next.ok()) << next.error().message;
             const render::vk::Buffer rb = upload(removed), ab = upload(added);
-            auto st = up.update(rb, uint32_t(removed.size()), ab, uint32_t(added.size()), next->vpls, next->count, capacity);
+            // Moves and dimming change VPLs in place (added[i] replaces removed[i]): the paired path; removals and
+            // additions the unpaired one.
+            const bool paired = !removed.empty() && removed.size() == added.size();
+            paired_steps += paired ? 1 : 0;
+            auto st = up.update(rb, uint32_t(removed.size()), ab, uint32_t(added.size()), next->vpls, next->count, capacity,
+                                paired);
             ASSERT_TRUE(st.ok()) << st.error().message;
             // Only the storage may be too small for the vertices the changes add (it then grows and rebuilds on the
             // same grid); small changes inside the margin never need another grid.
@@ -115,6 +120,8 @@ TEST_F(LghUpdateGpu, RandomChangesEqualAFreshBuildAndTheCpuUpdaterBitForBit) {
             EXPECT_EQ(lgh_test::compare(updated(up), cpu->lgh(), 0.0), "") << when << ": GPU vs CPU update";
         }
         EXPECT_GE(in_place, 8u) << "the storage's room (1.5x) takes most changes";
+        EXPECT_GT(paired_steps, 0u);
+        EXPECT_LT(paired_steps, 10u);
         EXPECT_GT(layout_changes, 0u) << "moves occupy and empty cells";
         EXPECT_LT(layout_changes, 10u) << "dimming keeps the occupancy";
 
