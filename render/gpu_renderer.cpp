@@ -1,6 +1,7 @@
 #include "render/gpu_renderer.h"
 #include "render/stage_buffer.h"
 #include "render/nonfinite_scan.h"
+#include "runtime/log.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include "render/passes/many_lights.h"
 #include "render/lgh/many_lights.h"
 #include "render/lgh/stats.h"
+#include "render/lgh/update.h"
 #include "render/passes/vpl.h"
 #include "render/passes/pass_env.h"
 #include "render/passes/pipeline_cache.h"
@@ -96,6 +98,15 @@ struct GpuRenderer::Impl {
     passes::VplStorage vpl_storage;
     lgh::LghStorage lgh_storage;
     lgh::LghParams lgh_params;          // of the hierarchy in lgh_storage
+    // The dynamic update (setting lgh.update, render/lgh/update.h): its state, whether lgh_storage holds a hierarchy
+    // on the update grid with its cell counts, the grid's headroom, and a rebuild forced by a void update.
+    lgh::LghUpdateState lgh_update_state;
+    bool lgh_update_grid = false;
+    uint32_t lgh_max_valid = 0;
+    float lgh_max_flux = 0.0f;
+    bool force_lgh_rebuild = false;
+    uint32_t lgh_voided = 0;   // void updates of the frame being rendered (counter lgh.update.voided)
+    uint32_t frame_regenerated = 0;   // emitters traced again for the frame being rendered
     passes::HeightfieldCache terrain;   // height-field GI state across frames (issue H1)
     passes::TemporalHistory temporal;   // the temporal filter's history (issue L6)
     passes::ManyLightStorage many_lights;   // many direct lights through their own LGH (issue 18)
@@ -122,18 +133,40 @@ struct GpuRenderer::Impl {
     }
 
     // The LGH of this frame's VPLs: rebuilt when they were regenerated, the build settings changed or the
-    // storage holds none; otherwise imported as the last build left it.
+    // storage holds none; updated in place (lgh.update) when only some emitters' VPLs were traced again; otherwise
+    // imported as the last build left it.
     rt::Result<lgh::LghHandles> lgh_for(graph::FrameGraph& g, passes::PassEnv& env, const passes::VplHandles& v,
-                                        const lgh::LghParams& params) {
-        if (!v.generated && lgh_storage.built() && params == lgh_params && lgh_storage.capacity().vpls >= v.capacity)
-            return lgh::import_lgh(g, lgh_storage);
+                                        const lgh::LghParams& params, bool update_mode) {
+        const bool same = lgh_storage.built() && params == lgh_params && lgh_storage.capacity().vpls >= v.capacity &&
+                          !force_lgh_rebuild && (!update_mode || lgh_update_grid);
+        if (!v.generated && same) return lgh::import_lgh(g, lgh_storage);
+        if (update_mode && v.partial && same) {
+            lgh::LghUpdateInput in;
+            in.removed = {v.removed, 0, v.changed_slots};
+            in.added = {v.added, 0, v.changed_slots};
+            in.paired = true;   // new slot i replaces old slot i
+            in.count = v.count;
+            in.count_capacity = v.capacity;
+            in.max_valid = lgh_max_valid;
+            in.max_flux = lgh_max_flux;
+            GL_TRY_ASSIGN(lgh::LghHandles h, lgh::add_lgh_update(g, lgh::LghEnv{ctx, pipelines}, in, lgh_storage,
+                                                                 lgh_update_state, params));
+            h.updated = true;
+            return h;
+        }
         if (!lgh_storage.holds(v.capacity, params.accumulation))
             GL_TRY(lgh_storage.reserve(ctx, lgh::estimate_capacity(v.capacity, params.accumulation)));
         lgh::LghInput in;
         in.vpls = v.vpls;
         in.count = v.count;
         in.capacity = v.capacity;
-        return lgh::add_lgh_build(g, env, in, lgh_storage, params);
+        if (update_mode) in.grid.mode = lgh::LghGrid::Mode::update;
+        GL_TRY_ASSIGN(lgh::LghHandles h, lgh::add_lgh_build(g, env, in, lgh_storage, params));
+        if (update_mode) {
+            GL_TRY(lgh_update_state.reserve(ctx, lgh_storage.capacity()));
+            GL_TRY(lgh::add_lgh_update_counts(g, lgh::LghEnv{ctx, pipelines}, in, lgh_storage, h, lgh_update_state));
+        }
+        return h;
     }
 
     bool count_overdraw = false;   // this frame counts the splat's fragments (FrameRequest::stats)
@@ -145,6 +178,7 @@ struct GpuRenderer::Impl {
         e.add("lgh", lgh_storage.memory_bytes());
         e.add("many_lights", passes::many_light_memory_bytes(many_lights));
         e.add("temporal_history", temporal.memory_bytes());
+        e.add("lgh_update", lgh_update_state.bytes() + vpl_storage.slots().size() + vpl_storage.flags().size());
         return e;
     }
     // ... and as this frame will reserve them, following build()'s choices (nothing allocated).
@@ -179,6 +213,7 @@ struct GpuRenderer::Impl {
         e.add("lgh", lgh_bytes);
         e.add("many_lights", many_bytes);
         e.add("temporal_history", temporal_bytes);
+        e.add("lgh_update", lgh_update_state.bytes() + vpl_storage.slots().size() + vpl_storage.flags().size());
         return e;
     }
     // Everything else the allocator holds (scene, BVH, counters, terrain): used bytes less the pooled transients
@@ -197,6 +232,9 @@ struct GpuRenderer::Impl {
         passes::VplInputs vpl_inputs;
         std::optional<lgh::LghHandles> lgh;
         lgh::LghParams lgh_params;
+        bool update_mode = false;            // lgh.update: persistent slots, update grid
+        std::vector<std::string> vpl_keys;   // the emitters' keys the generated VPLs are traced from
+        uint32_t regenerated_emitters = 0;
         std::optional<graph::BufferHandle> shadow_slots;   // "shadow.slots": uint64 per pixel and sub-sample
         uint32_t shadow_samples = 0;
         std::optional<passes::ManyLightFrame> many;   // the many-light members' passes, when there are members
@@ -262,9 +300,30 @@ struct GpuRenderer::Impl {
             GL_TRY_ASSIGN(VplPlan plan, plan_vpl_paths(snap));
             GL_TRY(vpl_storage.reserve(ctx, plan.capacity));
             f.vpl_inputs = passes::vpl_inputs_of(snap);
-            const bool regenerate = !(vpl_storage.inputs == f.vpl_inputs) && plan.paths > 0;
+            bool regenerate = !(vpl_storage.inputs == f.vpl_inputs) && plan.paths > 0;
             if (plan.paths == 0 && !(vpl_storage.inputs == f.vpl_inputs)) GL_TRY(vpl_storage.set_empty(ctx, f.vpl_inputs));
-            GL_TRY_ASSIGN(f.vpls, passes::add_vpls(g, env, plan, vpl_storage, regenerate, f.counters));
+            // The dynamic update keeps the uncompacted slots, so that only the emitters that changed are traced
+            // again (every slot must reach the compacted buffer: no capacity clamp).
+            f.update_mode = gi == "lgh" && snap.settings.boolean("lgh.update") && plan.capacity >= plan.slots;
+            std::optional<std::vector<uint32_t>> only;
+            if (f.update_mode) {
+                GL_TRY(vpl_storage.reserve_slots(ctx, plan.slots));
+                const passes::VplInputs& was = vpl_storage.inputs;
+                if (regenerate && was.geometry_version == f.vpl_inputs.geometry_version &&
+                    was.vpl_count == f.vpl_inputs.vpl_count && was.seed == f.vpl_inputs.seed)
+                    only = passes::changed_emitters(plan, snap, vpl_storage);
+                if (only && only->empty()) {   // no emitter's light changed (another light did): nothing to trace
+                    regenerate = false;
+                    vpl_storage.inputs = f.vpl_inputs;
+                    only.reset();
+                }
+            } else if (vpl_storage.has_slots()) {
+                vpl_storage.release_slots();
+            }
+            f.vpl_keys = passes::emitter_keys_of(plan, snap);
+            GL_TRY_ASSIGN(f.vpls, passes::add_vpls(g, env, plan, vpl_storage, regenerate, f.counters,
+                                                   only ? &*only : nullptr));
+            f.regenerated_emitters = !regenerate ? 0u : only ? uint32_t(only->size()) : uint32_t(plan.emitters.size());
             // The real count is known on the host from the frame that generated the VPLs; during that frame
             // the passes loop up to the capacity and stop at the count the GPU wrote.
             const uint32_t bound = vpl_storage.host_count_known && !regenerate ? vpl_storage.host_count : plan.capacity;
@@ -276,7 +335,7 @@ struct GpuRenderer::Impl {
             }
             if (gi == "lgh") {
                 GL_TRY_ASSIGN(f.lgh_params, lgh::params_from_settings(snap.settings, snap.scene_radius));
-                GL_TRY_ASSIGN(f.lgh, lgh_for(g, env, *f.vpls, f.lgh_params));
+                GL_TRY_ASSIGN(f.lgh, lgh_for(g, env, *f.vpls, f.lgh_params, f.update_mode));
                 passes::SplatOptions so = passes::splat_options(snap);
                 so.count = count_overdraw;
                 // Interleaved sampling (n > 1): the splat and the shadow trace run on the de-interleaved G-buffer;
@@ -337,7 +396,7 @@ struct GpuRenderer::Impl {
                 std::optional<passes::TemporalImages> ti;
                 if (su && to.enabled) {
                     // Lights changed: the hierarchy was rebuilt because an emitter changed (not only the geometry).
-                    const bool lights_changed = f.lgh->rebuilt && snap.changed.emitters;
+                    const bool lights_changed = (f.lgh->rebuilt || f.lgh->updated) && snap.changed.emitters;
                     GL_TRY_ASSIGN(ti, passes::add_temporal(g, env, gb, unshadowed, *su, temporal, to, lights_changed));
                     su = passes::ShadowImages{ti->s, ti->u};
                     f.images["temporal.s"] = ti->s;
@@ -507,6 +566,14 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         passes::VplStorage& vs = m.vpl_storage;
         vs.vpl_state = g.final_state(f.vpls->vpls);
         vs.count_state = g.final_state(f.vpls->count);
+        if (f.vpls->slots.valid()) {   // persistent slots (lgh.update): their states and what they hold
+            vs.slots_state = g.final_state(f.vpls->slots);
+            vs.flags_state = g.final_state(f.vpls->flags);
+            vs.emitter_keys = f.vpl_keys;
+        }
+        // Over the frame's renders (a refit or a void update renders it again, with the VPLs then imported).
+        m.frame_regenerated += f.regenerated_emitters;
+        out.counters["vpl.regenerated_emitters"] = m.frame_regenerated;
         if (f.vpls->generated) {
             uint32_t count[2];
             GL_TRY(vk::download(m.ctx, vs.count(), count, sizeof(count)));
@@ -530,7 +597,38 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     }
     if (f.lgh) {
         m.lgh_storage.end_frame(g, f.lgh->rebuilt);
+        if (f.update_mode && (f.lgh->rebuilt || f.lgh->updated)) m.lgh_update_state.end_frame(g);
+        if (f.lgh->updated) m.lgh_update_state.swap_sums_with(m.lgh_storage);
         GL_TRY_ASSIGN(const shared::LghHeader hdr, m.lgh_storage.read_header(m.ctx));
+        if (f.lgh->updated) {
+            // A void update (a VPL left the root cell, the grid's level count or exponents no longer fit, or the
+            // new layout outgrew the storage): the frame is rendered again with a rebuild.
+            GL_TRY_ASSIGN(const uint32_t status, m.lgh_update_state.read_status(m.ctx));
+            std::string reason = lgh::update_refusal(status);
+            if (reason.empty() && hdr.overflow) {
+                reason = "the new layout outgrew the storage";
+                lgh::LghCapacity c = m.lgh_storage.capacity();
+                c.vertices = uint32_t(std::min<uint64_t>(uint64_t(hdr.required_vertices) * 3 / 2 + 64, 0xffffffffu));
+                GL_TRY(m.lgh_storage.reserve(m.ctx, c));
+            }
+            out.counters["lgh.update.status"] = status;
+            if (!reason.empty()) {
+                m.force_lgh_rebuild = true;
+                lgh_overflowed = true;
+                m.temporal.invalidate();
+                ++m.lgh_voided;
+                rt::log_info("lgh update void (", reason, "): the frame is rendered again with a rebuild");
+            }
+        }
+        if (f.lgh->rebuilt && f.update_mode) {
+            m.lgh_update_grid = true;
+            m.force_lgh_rebuild = false;
+            m.lgh_max_valid = shared::lgh_update_max_valid(hdr.valid_vpls);
+            m.lgh_max_flux = 2.0f * hdr.max_flux;
+        } else if (f.lgh->rebuilt) {
+            m.lgh_update_grid = false;
+            m.force_lgh_rebuild = false;
+        }
         const uint64_t bytes = m.lgh_storage.bytes();
         // Read before fit(): a refit reallocates the storage and its contents are gone.
         if (request.want("lgh") && !hdr.overflow) {
@@ -538,13 +636,34 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             out.buffers["lgh.lights"] = stage_buffer_of(lights);
             out.buffers["lgh.header"] = stage_buffer_of_value(hdr);
         }
-        if (f.lgh->rebuilt) {
+        if (f.lgh->rebuilt && f.update_mode) {
+            // Room for the vertices updates add: 1.5 x what the build needed (fit() would leave 10 %); a refit
+            // reallocates, so the frame is rendered again.
+            m.lgh_params = f.lgh_params;
+            const uint64_t want = uint64_t(hdr.required_vertices) * 3 / 2 + 64;
+            if (hdr.overflow || m.lgh_storage.capacity().vertices > 2 * want) {
+                lgh::LghCapacity c = m.lgh_storage.capacity();
+                c.vertices = uint32_t(std::min<uint64_t>(want, 0xffffffffu));
+                GL_TRY(m.lgh_storage.reserve(m.ctx, c));
+                GL_TRY(m.lgh_update_state.reserve(m.ctx, m.lgh_storage.capacity()));
+                lgh_overflowed = true;
+                m.temporal.invalidate();
+            }
+        } else if (f.lgh->rebuilt) {
             m.lgh_params = f.lgh_params;
             GL_TRY_ASSIGN(const bool refit, m.lgh_storage.fit(m.ctx, hdr));
             lgh_overflowed = refit && hdr.overflow;
             if (lgh_overflowed) m.temporal.invalidate();   // this frame is rendered again: its history is not last frame's
-        } else {
+        } else if (!f.lgh->updated) {
             out.imported.push_back("lgh");
+        }
+        out.counters["lgh.updated"] = f.lgh->updated ? 1.0 : 0.0;
+        out.counters["lgh.update.voided"] = m.lgh_voided;
+        if (f.lgh->updated) {   // the update's passes give the update time
+            double ms = 0;
+            for (const graph::PassTiming& t : ex.timings)
+                if (t.name.rfind("lgh-update-", 0) == 0) ms += t.gpu_ms;
+            out.counters["lgh.update_ms"] = ms;
         }
         // The build's own passes (not the splat's) give the build time.
         const std::vector<std::string> names = lgh::lgh_pass_names(f.lgh_params.mode, hdr.levels);
@@ -585,10 +704,14 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
 
 rt::Result<FrameOutputs> GpuRenderer::render(const FrameSnapshot& snap, const FrameRequest& request) {
     bool overflowed = false;
+    impl_->lgh_voided = 0;
+    impl_->frame_regenerated = 0;
     GL_TRY_ASSIGN(FrameOutputs out, render_once(*impl_, snap, request, overflowed));
-    if (!overflowed) return out;
-    // The hierarchy needed more vertices than the storage's first guess: it was refitted, build it again.
-    GL_TRY_ASSIGN(out, render_once(*impl_, snap, request, overflowed));
+    // The hierarchy needed more vertices than the storage's first guess (it was refitted: build it again), or a
+    // dynamic update was void (rebuild; which may refit once more).
+    for (int attempt = 0; overflowed && attempt < 2; ++attempt) {
+        GL_TRY_ASSIGN(out, render_once(*impl_, snap, request, overflowed));
+    }
     if (overflowed) return rt::Error{"lgh: the hierarchy still overflowed its storage after refitting it"};
     return out;
 }

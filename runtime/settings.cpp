@@ -32,6 +32,10 @@ const SettingSpec k_table[] = {
      "or scatter-all (the baseline: every VPL into every level with native float atomics)"},
     {"lgh.deterministic", T::boolean, "off", 0, 0, "",
      "int64 fixed-point raw sums: bit-identical hierarchies across builds, devices, VPL orders and the CPU mirror"},
+    {"lgh.update", T::boolean, "off", 0, 0, "",
+     "dynamic LGH update (implies fixed-point sums): when only some emitters change, trace only their light paths again "
+     "and update the hierarchy in place from their old and new VPLs instead of rebuilding it (bit-identical to a rebuild "
+     "on the same grid; the uncompacted VPL slots are kept across frames)"},
     {"direct.shadows", T::boolean, "on", 0, 0, "", "shadow rays for the direct lights"},
     {"direct.area_samples", T::integer, "16", 1, 256, "", "shadow-ray samples per area light per pixel"},
     {"direct.many_lights", T::choice, "auto", 0, 0, "auto|on|off",

@@ -21,7 +21,9 @@ rt::Result<LghParams> params_from_settings(const rt::Settings& settings, float s
     if (build == "gather") p.mode = BuildMode::gather;
     else if (build == "scatter-all") p.mode = BuildMode::scatter_all;
     else return rt::Error::usage(rt::str("setting 'lgh.build' = '", build, "': expected gather or scatter-all"));
-    p.accumulation = settings.boolean("lgh.deterministic") ? Accumulation::fixed64 : Accumulation::float32;
+    // The dynamic update (lgh.update) works on fixed-point sums only.
+    p.accumulation = settings.boolean("lgh.deterministic") || settings.boolean("lgh.update") ? Accumulation::fixed64
+                                                                                             : Accumulation::float32;
     p.min_root_size = min_root_size_for_scene(scene_radius);
     return p;
 }

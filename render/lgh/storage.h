@@ -31,7 +31,8 @@ namespace render::lgh {
 struct LghHandles {
     graph::BufferHandle header, lights, sums, keys, bits, ranks;
     uint32_t light_capacity = 0;   // grid lights `lights` holds room for (the storage's vertex capacity)
-    bool rebuilt = false;          // built this frame (false: imported as last frame left it)
+    bool rebuilt = false;          // built this frame (false: imported as last frame left it, or updated)
+    bool updated = false;          // updated in place this frame (render/lgh/update.h)
 };
 
 // Bytes an LghStorage of this capacity allocates (what LghStorage::bytes() reports after reserve()), without

@@ -20,6 +20,8 @@ struct CellsPush {
     uint32_t n_removed, n_added, vpl_count, max_valid;
     float max_flux;
     uint32_t max_levels, paired;
+    uint64_t count_word;
+    uint32_t count_capacity;
 };
 struct MovePush {
     uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
@@ -182,7 +184,7 @@ rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const 
             r.fill(pc.buffer(d.counts), 0, VK_WHOLE_SIZE, 0);
             r.barrier();
             r.use(up.cells[3], CellsPush{r.address(pc.buffer(d.vpls)) + vpl_offset, 0, r.address(pc.buffer(d.counts)), 0,
-                                         r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0, 0});
+                                         r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0, 0, 0, 0});
             r.linear(capacity);
         });
     return {};
@@ -229,7 +231,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-cells
     struct CellsData {
-        BufferHandle removed, added, header, counts, status, bits, ranks, scratch;
+        BufferHandle removed, added, header, counts, status, bits, ranks, scratch, count;
     };
     const CellsData& cd = g.add_pass<CellsData>(
         "lgh-update-cells",
@@ -243,6 +245,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.bits = b.write(h.bits, Access::storage_read_write_compute);
             d.ranks = b.read(h.ranks, Access::storage_read_compute);             // copied aside
             d.scratch = b.write(b.create_buffer("lgh.update.scratch", {us.total}), Access::storage_read_write_compute);
+            if (in.count.valid()) d.count = b.read(in.count, Access::storage_read_compute);
         },
         [=](graph::PassContext& pc, const CellsData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
@@ -257,7 +260,9 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                                  r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)),
                                  r.address(pc.buffer(d.status)), in.removed.count, in.added.count, in.vpl_count,
-                                 in.max_valid, in.max_flux, cap.max_levels, in.paired ? 1u : 0u};
+                                 in.max_valid, in.max_flux, cap.max_levels, in.paired ? 1u : 0u,
+                                 d.count.valid() ? r.address(pc.buffer(d.count)) + in.count_offset : 0,
+                                 in.count_capacity};
             for (uint32_t mode = 0; mode < 3; ++mode) {
                 r.use(up.cells[mode], push);
                 if (mode == 2) r.groups(1);

@@ -82,7 +82,10 @@ struct LghChange {
 
 struct LghUpdateInput {
     LghChange removed, added;   // removed: VPLs of the hierarchy as they were added; a moved VPL is one of each
-    uint32_t vpl_count = 0;     // VPL slots read after the change, valid or not (the header's vpl_count)
+    uint32_t vpl_count = 0;     // VPL slots read after the change, valid or not (the header's vpl_count) ...
+    graph::BufferHandle count;  // ... or, when valid, min(the uint at count_offset, count_capacity) (the GPU's count
+    VkDeviceSize count_offset = 0;   // word of the VPL buffer a rebuild would read)
+    uint32_t count_capacity = 0;
     // added[i] replaces removed[i] (equal counts): a regenerated slot, a moved or re-coloured VPL. A pair within one
     // level-1 cell then costs one difference per corner instead of a removal and an addition.
     bool paired = false;

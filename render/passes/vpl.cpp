@@ -1,5 +1,7 @@
 #include "render/passes/vpl.h"
 
+#include <utility>
+
 #include "render/vk/cmd.h"
 #include "render/vk/context.h"
 
@@ -69,6 +71,50 @@ rt::Status VplStorage::set_empty(vk::Context& ctx, const VplInputs& in) {
     return {};
 }
 
+rt::Status VplStorage::reserve_slots(vk::Context& ctx, uint32_t slots) {
+    const VkDeviceSize bytes = VkDeviceSize(std::max<uint32_t>(slots, 1)) * sizeof(shared::Vpl);
+    if (slots_ && slots_.size() == bytes) return {};
+    GL_TRY_ASSIGN(slots_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                   "vpl.slots"}));
+    GL_TRY_ASSIGN(flags_, vk::Buffer::create(ctx, {VkDeviceSize(std::max<uint32_t>(slots, 1)) * 4,
+                                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu, "vpl.flags"}));
+    slots_state = flags_state = {};
+    emitter_keys.clear();   // nothing traced into them yet
+    return {};
+}
+
+void VplStorage::release_slots() {
+    slots_ = {};
+    flags_ = {};
+    slots_state = flags_state = {};
+    emitter_keys.clear();
+}
+
+std::vector<std::string> emitter_keys_of(const VplPlan& plan, const FrameSnapshot& snap) {
+    std::vector<std::string> keys;
+    for (const shared::GpuEmitter& e : plan.emitters) {
+        std::string k(reinterpret_cast<const char*>(&e), sizeof(e));
+        if (e.light < snap.lights.size())
+            k.append(reinterpret_cast<const char*>(&snap.lights[e.light]), sizeof(shared::GpuLight));
+        keys.push_back(std::move(k));
+    }
+    return keys;
+}
+
+std::optional<std::vector<uint32_t>> changed_emitters(const VplPlan& plan, const FrameSnapshot& snap,
+                                                      const VplStorage& storage) {
+    if (!storage.has_slots() || storage.emitter_keys.size() != plan.emitters.size()) return std::nullopt;
+    const std::vector<std::string> now = emitter_keys_of(plan, snap);
+    std::vector<uint32_t> changed;
+    for (size_t i = 0; i < now.size(); ++i) {
+        const std::string& was = storage.emitter_keys[i];
+        // The slot layout (first_path, path_count, max_bounces, first_slot: bytes 4..20) must be the same.
+        if (was.size() != now[i].size() || was.compare(4, 16, now[i], 4, 16) != 0) return std::nullopt;
+        if (was != now[i]) changed.push_back(uint32_t(i));
+    }
+    return changed;
+}
+
 VplInputs vpl_inputs_of(const FrameSnapshot& snap) {
     VplInputs in;
     in.geometry_version = snap.geometry_version;
@@ -79,7 +125,7 @@ VplInputs vpl_inputs_of(const FrameSnapshot& snap) {
 }
 
 rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPlan& plan, VplStorage& storage,
-                                bool regenerate, BufferHandle& counters) {
+                                bool regenerate, BufferHandle& counters, const std::vector<uint32_t>* only) {
     VplHandles out;
     out.capacity = storage.capacity();
     out.generated = regenerate;
@@ -107,6 +153,55 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
 
     const uint32_t slots = std::max<uint32_t>(plan.slots, 1);
     const uint32_t block_count = (slots + 255) / 256;
+    if (only && !storage.has_slots()) return rt::Error{"vpl: a partial regeneration needs the persistent slots"};
+    if (storage.has_slots() && storage.slots().size() < VkDeviceSize(slots) * sizeof(shared::Vpl))
+        return rt::Error{rt::str("vpl: the persistent slots hold fewer than ", slots, " VPLs (VplStorage::reserve_slots)")};
+    // Slot ranges of the emitters traced again (bytes), in order.
+    std::vector<VkBufferCopy> ranges;
+    VkDeviceSize changed_bytes = 0;
+    if (only) {
+        for (uint32_t e : *only) {
+            const shared::GpuEmitter& em = plan.emitters.at(e);
+            const VkDeviceSize n = VkDeviceSize(em.path_count) * em.max_bounces * sizeof(shared::Vpl);
+            if (n == 0) continue;
+            ranges.push_back({VkDeviceSize(em.first_slot) * sizeof(shared::Vpl), changed_bytes, n});
+            changed_bytes += n;
+        }
+    }
+    BufferHandle slots_in, flags_in;
+    if (storage.has_slots()) {
+        graph::ImportedBuffer is;
+        is.buffer = storage.slots().handle();
+        is.size = storage.slots().size();
+        is.state = storage.slots_state;
+        graph::ImportedBuffer ifl;
+        ifl.buffer = storage.flags().handle();
+        ifl.size = storage.flags().size();
+        ifl.state = storage.flags_state;
+        slots_in = g.import_buffer("vpl.slots", is);
+        flags_in = g.import_buffer("vpl.flags", ifl);
+    }
+    if (only) {
+        out.partial = true;
+        out.changed_slots = uint32_t(changed_bytes / sizeof(shared::Vpl));
+        struct SaveData {
+            BufferHandle slots, removed;
+        };
+        const SaveData& sd = g.add_pass<SaveData>(
+            "vpl-save",
+            [&](graph::Builder& b, SaveData& d) {
+                d.slots = b.read(slots_in, Access::transfer_src);
+                d.removed = b.write(b.create_buffer("vpl.removed", {std::max<VkDeviceSize>(changed_bytes, 4)}),
+                                    Access::transfer_dst);
+            },
+            [ranges](graph::PassContext& pc, const SaveData& d) {
+                if (!ranges.empty())
+                    vkCmdCopyBuffer(pc.cmd().handle(), pc.buffer(d.slots), pc.buffer(d.removed), uint32_t(ranges.size()),
+                                    ranges.data());
+            });
+        slots_in = sd.slots;
+        out.removed = sd.removed;
+    }
     struct GenData {
         BufferHandle slots, flags, counters, emitters;
         SceneHandles h;
@@ -117,14 +212,25 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
         float radius;
         uint32_t emitter_count, total_paths, seed;
         float ray_epsilon;
+        uint32_t path_offset;
     } gen_push{env.snap.scene_bounds.center(), env.snap.scene_radius, uint32_t(plan.emitters.size()), plan.paths,
-               plan.seed, env.snap.ray_epsilon};
+               plan.seed, env.snap.ray_epsilon, 0};
+    // The path ranges traced: all, or those of the emitters traced again.
+    std::vector<std::pair<uint32_t, uint32_t>> path_ranges;
+    if (only) {
+        for (uint32_t e : *only)
+            path_ranges.emplace_back(plan.emitters[e].first_path, plan.emitters[e].first_path + plan.emitters[e].path_count);
+    } else {
+        path_ranges.emplace_back(0, plan.paths);
+    }
     const GenData& gd = g.add_pass<GenData>(
         "vpl-generate",
         [&](graph::Builder& b, GenData& d) {
-            d.slots = b.write(b.create_buffer("vpl.slots", {VkDeviceSize(slots) * sizeof(shared::Vpl)}),
+            d.slots = b.write(slots_in.valid() ? slots_in
+                                               : b.create_buffer("vpl.slots", {VkDeviceSize(slots) * sizeof(shared::Vpl)}),
                               Access::storage_write_compute);
-            d.flags = b.write(b.create_buffer("vpl.flags", {VkDeviceSize(slots) * 4}), Access::storage_write_compute);
+            d.flags = b.write(flags_in.valid() ? flags_in : b.create_buffer("vpl.flags", {VkDeviceSize(slots) * 4}),
+                              Access::storage_write_compute);
             d.counters = b.write(counters, Access::storage_read_write_compute);
             d.emitters = b.read(emitters, Access::storage_read_compute);
             d.h.lights = b.read(sh.lights, Access::storage_read_compute);
@@ -139,7 +245,7 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
             d.h.texels = b.read(sh.texels, Access::storage_read_compute);
             d.h.bvh = b.read(sh.bvh, Access::storage_read_compute);
         },
-        [gen, gen_push](graph::PassContext& pc, const GenData& d) {
+        [gen, gen_push, path_ranges](graph::PassContext& pc, const GenData& d) {
             vk::Cmd& cmd = pc.cmd();
             cmd.bind(*gen);
             cmd.bindings(vk::Bindings()
@@ -158,10 +264,38 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
                              .buffer(13, pc.buffer(d.slots))
                              .buffer(14, pc.buffer(d.flags))
                              .buffer(15, pc.buffer(d.counters)));
-            cmd.push(gen_push);
-            cmd.dispatch_linear(gen_push.total_paths);
+            for (const auto& [first, end] : path_ranges) {
+                if (end <= first) continue;
+                GenPush p = gen_push;
+                p.path_offset = first;
+                p.total_paths = end;
+                cmd.push(p);
+                cmd.dispatch_linear(end - first);
+            }
         });
     counters = gd.counters;
+    BufferHandle gen_slots = gd.slots;
+    if (only) {
+        std::vector<VkBufferCopy> back;   // the same ranges, slots -> added
+        for (const VkBufferCopy& r : ranges) back.push_back({r.srcOffset, r.dstOffset, r.size});
+        struct ChangedData {
+            BufferHandle slots, added;
+        };
+        const ChangedData& xd = g.add_pass<ChangedData>(
+            "vpl-changed",
+            [&](graph::Builder& b, ChangedData& d) {
+                d.slots = b.read(gen_slots, Access::transfer_src);
+                d.added = b.write(b.create_buffer("vpl.added", {std::max<VkDeviceSize>(changed_bytes, 4)}),
+                                  Access::transfer_dst);
+            },
+            [back](graph::PassContext& pc, const ChangedData& d) {
+                if (!back.empty())
+                    vkCmdCopyBuffer(pc.cmd().handle(), pc.buffer(d.slots), pc.buffer(d.added), uint32_t(back.size()),
+                                    back.data());
+            });
+        gen_slots = xd.slots;
+        out.added = xd.added;
+    }
 
     struct CompactData {
         BufferHandle slots, flags, blocks, totals, vpls, count;
@@ -170,7 +304,7 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
     const CompactData& cd = g.add_pass<CompactData>(
         "vpl-compact",
         [&](graph::Builder& b, CompactData& d) {
-            d.slots = b.read(gd.slots, Access::storage_read_compute);
+            d.slots = b.read(gen_slots, Access::storage_read_compute);
             d.flags = b.read(gd.flags, Access::storage_read_compute);
             d.blocks = b.write(b.create_buffer("vpl.blocks", {VkDeviceSize(block_count) * 4}),
                                Access::storage_read_write_compute);
@@ -209,6 +343,12 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
         });
     out.vpls = cd.vpls;
     out.count = cd.count;
+    if (storage.has_slots()) {   // kept for the next frame: the update reads them, and the states carry over
+        g.export_resource(cd.slots);
+        g.export_resource(cd.flags);
+    }
+    out.slots = cd.slots;
+    out.flags = cd.flags;
     return out;
 }
 

@@ -4,6 +4,9 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "render/passes/pass_env.h"
 #include "render/vk/buffer.h"
@@ -39,6 +42,19 @@ public:
     // No paths to trace: the buffer holds zero VPLs made from `in`.
     rt::Status set_empty(vk::Context& ctx, const VplInputs& in);
 
+    // Persistent slot and flag buffers (the dynamic LGH update, setting lgh.update): the uncompacted slots are kept
+    // across frames, so one emitter's paths can be traced again into its slot range while the others stay, and its
+    // old and new slots feed the update. Without them (the default) the slots are transient.
+    rt::Status reserve_slots(vk::Context& ctx, uint32_t slots);
+    void release_slots();
+    bool has_slots() const { return bool(slots_); }
+    const vk::Buffer& slots() const { return slots_; }
+    const vk::Buffer& flags() const { return flags_; }
+    graph::ResourceState slots_state, flags_state;
+    // Per emitter, what its slots were traced from (the GpuEmitter and its light's GpuLight, as bytes); a slot
+    // layout (emitter count, path and slot ranges) that differs means every emitter is traced again.
+    std::vector<std::string> emitter_keys;
+
     VplInputs inputs;                    // of the VPLs in the buffer
     graph::ResourceState vpl_state, count_state;  // carried from the frame that last touched them
     uint32_t host_count = 0;             // read back after the generating frame (0 = not known yet)
@@ -46,7 +62,7 @@ public:
     bool host_count_known = false;
 
 private:
-    vk::Buffer vpls_, count_, emitters_;
+    vk::Buffer vpls_, count_, emitters_, slots_, flags_;
     uint32_t capacity_ = 0;
 };
 
@@ -55,12 +71,26 @@ struct VplHandles {
     BufferHandle count;   // "vpls.count": {uint vpl_count; uint overflow}
     bool generated = false;   // this frame regenerates them (else imported)
     uint32_t capacity = 0;
+    // Only some emitters traced again (add_vpls' `only`): their old and new slots, shared::Vpl[changed_slots]
+    // each, in the same order (new slot i replaces old slot i; empty slots hold invalid VPLs).
+    bool partial = false;
+    BufferHandle removed, added;
+    uint32_t changed_slots = 0;
+    BufferHandle slots, flags;   // the last versions (persistent slots: their states carry over to the next frame)
 };
 
 VplInputs vpl_inputs_of(const FrameSnapshot& snap);
 
-// Adds "vpl-generate" + "vpl-compact" when `regenerate`, else imports last frame's VPLs.
+// Adds "vpl-generate" + "vpl-compact" when `regenerate`, else imports last frame's VPLs. With `only` (the
+// storage has persistent slots): traces the paths of those emitters only, after "vpl-save" copied their old
+// slots aside, and "vpl-changed" copies their new slots out (VplHandles::removed, ::added).
 rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPlan& plan, VplStorage& storage,
-                                bool regenerate, BufferHandle& counters);
+                                bool regenerate, BufferHandle& counters, const std::vector<uint32_t>* only = nullptr);
+// The emitters whose slots must be traced again for `plan` (what VplStorage::emitter_keys says they were
+// traced from), or nullopt when every emitter must (another slot layout, or no persistent slots).
+std::optional<std::vector<uint32_t>> changed_emitters(const VplPlan& plan, const FrameSnapshot& snap,
+                                                      const VplStorage& storage);
+// The keys changed_emitters compares, for `plan`.
+std::vector<std::string> emitter_keys_of(const VplPlan& plan, const FrameSnapshot& snap);
 
 }  // namespace render::passes

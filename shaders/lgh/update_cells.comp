@@ -26,6 +26,8 @@ layout(push_constant, scalar) uniform Push {
     float max_flux;       // ... of flux up to this
     uint max_levels;      // what the storage holds
     uint paired;          // added[i] replaces removed[i]: a pair within one cell changes no count (MODE 0, 1)
+    uint64_t count_word;  // MODE 2: when not 0, vpl_count is min(this word, count_capacity) (the GPU's count)
+    uint count_capacity;
 } pc;
 
 bool inside_root(vec3 p) {
@@ -43,8 +45,9 @@ void main() {
     UintRef state = UintRef(pc.state);
     if (MODE == 2u) {
         uint valid = hdr.valid_vpls;
-        hdr.vpl_count = pc.vpl_count;
-        hdr.invalid_vpls = pc.vpl_count - valid;
+        uint n = pc.count_word != 0UL ? min(UintRef(pc.count_word).v[0], pc.count_capacity) : pc.vpl_count;
+        hdr.vpl_count = n;
+        hdr.invalid_vpls = n - valid;
         uint levels = min(lgh_level_count(valid), max(pc.max_levels, 1u));
         if (levels > hdr.levels || levels + 2u <= hdr.levels || valid > pc.max_valid) atomicOr(state.v[0], 8u);
         return;

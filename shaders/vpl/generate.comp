@@ -3,7 +3,10 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_control_flow_attributes : require
 // VPL generation: one light path per invocation (shared/vpl_paths.h), closest hits through the GPU BVH; the
-// VPL of (path, bounce) goes to its own slot, so the later compaction keeps a deterministic order.
+// VPL of (path, bounce) goes to its own slot, so the later compaction keeps a deterministic order. Slots a path
+// does not fill hold an invalid VPL (NaN position, ignored by the LGH), so a slot range can feed the dynamic LGH
+// update as it is. path_offset: the dispatch covers paths [path_offset, total_paths) (one emitter's paths when
+// only it is regenerated).
 #include "include/scene.glsl"
 #include "shared/color.h"
 #include "shared/ray.h"
@@ -40,10 +43,11 @@ layout(push_constant) uniform Push {
     uint total_paths;
     uint seed;
     float ray_epsilon;
+    uint path_offset;
 } pc;
 
 void main() {
-    uint path = linear_invocation_index();
+    uint path = pc.path_offset + linear_invocation_index();
     if (path >= pc.total_paths) return;
     uint e = 0u;
     for (uint i = 0u; i < pc.emitter_count; ++i)
@@ -58,7 +62,18 @@ void main() {
     vec3 arriving = start.flux;
     // Every slot of this path is written: its flag says whether it holds a VPL.
     uint first = em.first_slot + local_path * em.max_bounces;
-    for (uint b = 0u; b < em.max_bounces; ++b) flags[first + b] = 0u;
+    Vpl empty;
+    empty.position = vec3(uintBitsToFloat(0x7fc00000u));
+    empty.slot = 0u;
+    empty.normal = vec3(0.0);
+    empty.emitter = e;
+    empty.flux = vec3(0.0);
+    empty.pad0 = 0u;
+    for (uint b = 0u; b < em.max_bounces; ++b) {
+        flags[first + b] = 0u;
+        empty.slot = first + b;
+        slots[first + b] = empty;
+    }
     for (uint b = 0u; b < em.max_bounces; ++b) {
         Hit h = bvh_closest_hit(make_ray(origin, 0.0, dir, 3.0e38));
         if ((h.status & k_hit_status_bound) != 0u) atomicAdd(counters.bound_hits, 1u);
@@ -81,8 +96,12 @@ void main() {
         v.emitter = e;
         v.flux = flux;
         v.pad0 = 0u;
-        slots[slot] = v;
-        flags[slot] = luminance(flux) > 0.0 ? 1u : 0u;
+        // A VPL without light is no VPL: its slot stays empty (the compaction skips it by its flag, the dynamic
+        // LGH update by its invalid position).
+        if (luminance(flux) > 0.0) {
+            slots[slot] = v;
+            flags[slot] = 1u;
+        }
         if (b + 1u >= em.max_bounces) break;
         float q = survival_probability(albedo, b);
         float u = rng_next(rng);

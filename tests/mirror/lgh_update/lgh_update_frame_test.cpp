@@ -1,0 +1,181 @@
+// The dynamic LGH update in the renderer (issue D1, setting lgh.update): when one emitter of several changes,
+// the frame traces only its light paths again and updates the hierarchy in place. The VPLs are byte for byte
+// those of a renderer that traced every path from scratch, the updated hierarchy's grid lights are bit-identical
+// to the CPU mirror's build of those VPLs on the same grid, a frame with nothing changed runs no LGH or VPL work,
+// and an update the grid cannot take (an emitter brightened beyond the fixed-point headroom) renders the frame
+// again with a rebuild.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "ecs/components/point_light.h"
+#include "ecs/components/transform.h"
+#include "ecs/components/vpl_emitter.h"
+#include "render/cpu/lgh_build.h"
+#include "render/snapshot/extract.h"
+#include "runtime/scene/builtin_scenes.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/render_test.h"
+
+namespace {
+
+using test::buffer_of;
+using test::GpuTest;
+
+// Cornell with four more emitters: point lights inside the box, each emitting its own VPLs.
+rt::Scene scene_with_emitters(std::vector<ecs::Entity>& lights) {
+    auto made = rt::make_builtin_scene("cornell");
+    EXPECT_TRUE(made.ok());
+    rt::Scene scene = std::move(*made);
+    for (uint32_t i = 0; i < 4; ++i) {
+        const ecs::Entity e = scene.registry.create();
+        ecs::Transform tr;
+        tr.position = glm::vec3(0.12f + 0.1f * float(i), 0.35f + 0.03f * float(i), 0.2f + 0.05f * float(i));
+        scene.registry.emplace<ecs::Transform>(e, tr);
+        scene.registry.emplace<ecs::PointLight>(e, ecs::PointLight{glm::vec3(0.05f + 0.02f * float(i)), 0.0f, 0.0f});
+        scene.registry.emplace<ecs::VplEmitter>(e, ecs::VplEmitter{.light = ecs::null, .path_budget = 1200,
+                                                                  .max_bounces = 3, .seed = 10 + i});
+        lights.push_back(e);
+    }
+    return scene;
+}
+
+rt::Settings update_settings(bool update) {
+    rt::Settings s;
+    EXPECT_TRUE(s.set("gi", "lgh").ok());
+    EXPECT_TRUE(s.set("lgh.shadows", "off").ok());
+    EXPECT_TRUE(s.set("lgh.update", update ? "on" : "off").ok());
+    EXPECT_TRUE(s.set("lgh.deterministic", "on").ok());
+    return s;
+}
+
+render::FrameRequest request() {
+    render::FrameRequest fr;
+    fr.exports = {"vpls", "lgh", "indirect.unshadowed"};
+    return fr;
+}
+
+// The frame's grid lights against the CPU mirror's fixed-point build of the frame's VPLs on the frame's grid.
+void expect_mirror(const render::FrameOutputs& f, const std::string& when) {
+    SCOPED_TRACE(when);
+    const auto vpls = buffer_of<shared::Vpl>(f, "vpls");
+    const auto header = buffer_of<shared::LghHeader>(f, "lgh.header").at(0);
+    const auto lights = buffer_of<shared::GridLight>(f, "lgh.lights");
+    render::cpu::CpuLghOptions o;
+    o.accumulation = render::lgh::Accumulation::fixed64;
+    auto cpu = render::cpu::build_lgh_cpu(vpls, o, &header);
+    ASSERT_TRUE(cpu.ok()) << cpu.error().message;
+    EXPECT_EQ(cpu->header.valid_vpls, header.valid_vpls);
+    ASSERT_EQ(cpu->lights.size(), lights.size());
+    EXPECT_EQ(std::memcmp(cpu->lights.data(), lights.data(), lights.size() * sizeof(shared::GridLight)), 0);
+}
+
+TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
+    std::vector<ecs::Entity> lights;
+    rt::Scene scene = scene_with_emitters(lights);
+    render::Extractor ex;
+    render::ExtractRequest req;
+    req.width = req.height = 24;
+    req.overrides = update_settings(true);
+    auto gpu = render::GpuRenderer::create(ctx());
+    ASSERT_TRUE(gpu.ok());
+
+    auto s0 = ex.extract(scene, req);
+    ASSERT_TRUE(s0.ok()) << s0.error().message;
+    auto f0 = (*gpu)->render(*s0, request());
+    ASSERT_TRUE(f0.ok()) << f0.error().message;
+    EXPECT_NE(f0->plan.find("'lgh-sort'"), std::string::npos);
+    EXPECT_EQ(f0->counters.at("vpl.regenerated_emitters"), 5.0);
+    expect_mirror(*f0, "first frame");
+
+    // One light moves: only its emitter's paths are traced again, and the hierarchy is updated.
+    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[2]);
+    tr.position += glm::vec3(0.04f, -0.05f, 0.03f);
+    scene.registry.replace<ecs::Transform>(lights[2], tr);
+    req.frame = 1;
+    auto s1 = ex.extract(scene, req);
+    ASSERT_TRUE(s1.ok());
+    auto f1 = (*gpu)->render(*s1, request());
+    ASSERT_TRUE(f1.ok()) << f1.error().message;
+    EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 1.0);
+    EXPECT_EQ(f1->counters.at("lgh.updated"), 1.0);
+    EXPECT_EQ(f1->counters.at("lgh.update.voided"), 0.0);
+    EXPECT_EQ(f1->plan.find("'lgh-sort'"), std::string::npos) << "no rebuild";
+    EXPECT_NE(f1->plan.find("'lgh-update-level1'"), std::string::npos);
+    EXPECT_NE(f1->plan.find("'vpl-save'"), std::string::npos);
+    expect_mirror(*f1, "after the update");
+    // The same VPLs as tracing every emitter again (the slots of the others were kept).
+    {
+        render::Extractor fresh_ex;
+        render::ExtractRequest fresh_req = req;
+        fresh_req.frame = 0;
+        auto fs = fresh_ex.extract(scene, fresh_req);
+        ASSERT_TRUE(fs.ok());
+        auto fresh = render::GpuRenderer::create(ctx());
+        ASSERT_TRUE(fresh.ok());
+        auto ff = (*fresh)->render(*fs, request());
+        ASSERT_TRUE(ff.ok()) << ff.error().message;
+        EXPECT_EQ(ff->counters.at("vpl.regenerated_emitters"), 5.0);
+        EXPECT_EQ(ff->buffers.at("vpls").bytes, f1->buffers.at("vpls").bytes);
+    }
+    EXPECT_NE(f0->images.at("indirect.unshadowed").rgba, f1->images.at("indirect.unshadowed").rgba);
+
+    // Nothing changed: no VPL or LGH work at all.
+    req.frame = 2;
+    auto s2 = ex.extract(scene, req);
+    ASSERT_TRUE(s2.ok());
+    auto f2 = (*gpu)->render(*s2, request());
+    ASSERT_TRUE(f2.ok()) << f2.error().message;
+    EXPECT_EQ(f2->counters.at("vpl.regenerated_emitters"), 0.0);
+    EXPECT_EQ(f2->counters.at("lgh.updated"), 0.0);
+    EXPECT_EQ(f2->plan.find("'lgh-"), f2->plan.find("'lgh-splat")) << "only the splat of the LGH passes";
+    EXPECT_EQ(f2->plan.find("'vpl-"), std::string::npos);
+    EXPECT_EQ(f1->images.at("indirect.unshadowed").rgba, f2->images.at("indirect.unshadowed").rgba);
+
+    // A light brightened 100x: its VPLs' flux exceeds the grid's fixed-point headroom (2x the largest flux), the
+    // update is void and the frame is rendered again with a rebuild on a new grid.
+    ecs::PointLight pl = scene.registry.get<ecs::PointLight>(lights[1]);
+    pl.intensity *= 100.0f;
+    scene.registry.replace<ecs::PointLight>(lights[1], pl);
+    req.frame = 3;
+    auto s3 = ex.extract(scene, req);
+    ASSERT_TRUE(s3.ok());
+    auto f3 = (*gpu)->render(*s3, request());
+    ASSERT_TRUE(f3.ok()) << f3.error().message;
+    EXPECT_EQ(f3->counters.at("lgh.update.voided"), 1.0);
+    EXPECT_EQ(f3->counters.at("lgh.updated"), 0.0) << "the frame shown is the rebuilt one";
+    EXPECT_NE(f3->plan.find("'lgh-sort'"), std::string::npos);
+    const auto h1 = buffer_of<shared::LghHeader>(*f1, "lgh.header").at(0);
+    const auto h3 = buffer_of<shared::LghHeader>(*f3, "lgh.header").at(0);
+    EXPECT_LT(h3.flux_exp, h1.flux_exp) << "the new grid's exponent holds the brighter VPLs";
+    expect_mirror(*f3, "after the rebuild");
+}
+
+// With lgh.update off nothing changes: every emitter is traced again and the hierarchy rebuilt.
+TEST_F(GpuTest, WithoutTheUpdateAChangedEmitterRebuilds) {
+    std::vector<ecs::Entity> lights;
+    rt::Scene scene = scene_with_emitters(lights);
+    render::Extractor ex;
+    render::ExtractRequest req;
+    req.width = req.height = 16;
+    req.overrides = update_settings(false);
+    auto gpu = render::GpuRenderer::create(ctx());
+    ASSERT_TRUE(gpu.ok());
+    auto s0 = ex.extract(scene, req);
+    ASSERT_TRUE(s0.ok());
+    ASSERT_TRUE((*gpu)->render(*s0, request()).ok());
+    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[0]);
+    tr.position.y += 0.05f;
+    scene.registry.replace<ecs::Transform>(lights[0], tr);
+    req.frame = 1;
+    auto s1 = ex.extract(scene, req);
+    ASSERT_TRUE(s1.ok());
+    auto f1 = (*gpu)->render(*s1, request());
+    ASSERT_TRUE(f1.ok()) << f1.error().message;
+    EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 5.0);
+    EXPECT_EQ(f1->counters.at("lgh.updated"), 0.0);
+    EXPECT_NE(f1->plan.find("'lgh-sort'"), std::string::npos);
+    EXPECT_EQ(f1->plan.find("'vpl-save'"), std::string::npos);
+}
+
+}  // namespace
