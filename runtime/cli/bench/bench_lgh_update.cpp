@@ -12,20 +12,29 @@
 // regenerated slot does). Figures: update_vs_rebuild_<p>_<pattern> =
 // GPU update / GPU rebuild; cpu_update_vs_rebuild_<p>_<pattern> the same on the CPU (host wall clock). Rows: the
 // update's passes, whether the cell occupancy changed, whether it rebuilt, and that the result equals a fresh
-// build bit for bit.
+// build bit for bit. Frame part: the renderer on cornell with 50 point-light emitters (--quick: 10) sharing the VPL
+// count, one light moved per frame, lgh.update on and off in alternation: the VPL and LGH passes' time per frame
+// (frame_vpl_lgh_ms_update / _rebuild, their ratio frame_update_vs_rebuild).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <random>
 
+#include "ecs/components/point_light.h"
+#include "ecs/components/transform.h"
+#include "ecs/components/vpl_emitter.h"
 #include "render/cpu/lgh_update.h"
+#include "render/gpu_renderer.h"
 #include "render/lgh/runner.h"
+#include "render/snapshot/extract.h"
+#include "runtime/scene/builtin_scenes.h"
 #include "render/lgh/synthetic.h"
 #include "render/lgh/update.h"
 #include "render/passes/pipeline_cache.h"
 #include "render/vk/context.h"
 #include "runtime/cli/bench/bench.h"
+#include "runtime/cli/frame_figures.h"
 
 namespace {
 
@@ -259,12 +268,87 @@ rt::Status gpu_part(uint32_t n, int reps, cli::BenchReport& report) {
     return {};
 }
 
+// The renderer with lgh.update on and off: one emitter of many moved per frame.
+rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport& report) {
+    GL_TRY_ASSIGN(auto ctx, vk::Context::create({}));
+    GL_TRY_ASSIGN(rt::Scene scene, rt::make_builtin_scene("cornell"));
+    std::vector<ecs::Entity> lights;
+    for (uint32_t i = 0; i < emitters; ++i) {
+        const ecs::Entity e = scene.registry.create();
+        ecs::Transform tr;
+        const float a = 6.2831853f * float(i) / float(emitters);
+        tr.position = glm::vec3(0.278f + 0.18f * std::cos(a), 0.3f + 0.15f * float(i % 5) / 5.0f, 0.28f + 0.18f * std::sin(a));
+        scene.registry.emplace<ecs::Transform>(e, tr);
+        scene.registry.emplace<ecs::PointLight>(e, ecs::PointLight{glm::vec3(0.02f), 0.0f, 0.0f});
+        scene.registry.emplace<ecs::VplEmitter>(e, ecs::VplEmitter{.light = ecs::null, .path_budget = 1024,
+                                                                  .max_bounces = 3, .seed = 100 + i});
+        lights.push_back(e);
+    }
+    struct Run {
+        render::Extractor ex;
+        std::unique_ptr<render::GpuRenderer> gpu;
+        std::vector<double> ms;
+        double regenerated = 0, updated = 0;
+    };
+    Run runs[2];   // 0: lgh.update=on, 1: off
+    for (int k = 0; k < 2; ++k) {
+        GL_TRY_ASSIGN(runs[k].gpu, render::GpuRenderer::create(*ctx));
+    }
+    render::FrameRequest fr;
+    for (int frame = 0; frame <= reps + 1; ++frame) {   // frames 0 and 1: first build, warm-up
+        if (frame > 0) {   // one light moves a little (back and forth)
+            ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[size_t(frame) % lights.size()]);
+            tr.position.x += (frame % 2 ? 0.01f : -0.01f);
+            scene.registry.replace<ecs::Transform>(lights[size_t(frame) % lights.size()], tr);
+        }
+        for (int k = 0; k < 2; ++k) {
+            render::ExtractRequest req;
+            req.width = 160;
+            req.height = 90;
+            req.frame = uint64_t(frame);
+            GL_TRY(req.overrides.set("gi", "lgh"));
+            GL_TRY(req.overrides.set("lgh.shadows", "off"));
+            GL_TRY(req.overrides.set("lgh.deterministic", "on"));
+            GL_TRY(req.overrides.set("lgh.update", k == 0 ? "on" : "off"));
+            GL_TRY(req.overrides.set("vpl.count", cli::cornell_vpl_slots(double(n))));
+            GL_TRY_ASSIGN(const render::FrameSnapshot snap, runs[k].ex.extract(scene, req));
+            GL_TRY_ASSIGN(const render::FrameOutputs out, runs[k].gpu->render(snap, fr));
+            if (frame < 2) continue;
+            double ms = 0;
+            for (const auto& p : out.passes)
+                if (p.name.rfind("vpl-", 0) == 0 || p.name.rfind("lgh-", 0) == 0) ms += p.gpu_ms;
+            // (the splat's passes are lgh-splat*: the same in both, left out)
+            for (const auto& p : out.passes)
+                if (p.name.rfind("lgh-splat", 0) == 0) ms -= p.gpu_ms;
+            runs[k].ms.push_back(ms);
+            runs[k].regenerated += out.counters.at("vpl.regenerated_emitters");
+            runs[k].updated += out.counters.at("lgh.updated");
+        }
+    }
+    const double on = cli::median(runs[0].ms), off = cli::median(runs[1].ms);
+    report.figure("frame_vpl_lgh_ms_update", on);
+    report.figure("frame_vpl_lgh_ms_rebuild", off);
+    report.figure("frame_update_vs_rebuild", on / off);
+    for (int k = 0; k < 2; ++k)
+        report.rows.push_back(cli::BenchRow{{"device", "gpu frame"},
+                                            {"lgh.update", k == 0 ? "on" : "off"},
+                                            {"emitters", double(emitters)},
+                                            {"vpl_lgh_ms", cli::median(runs[k].ms)},
+                                            {"regenerated_emitters_per_frame", runs[k].regenerated / double(reps)},
+                                            {"updated_frames", runs[k].updated}});
+    report.notes.push_back(rt::str("frame: cornell at 160x90 with ", emitters, " point-light emitters sharing vpl.count ",
+                                   n, ", lgh.shadows off, one light moved 1 cm per frame; the vpl-* and lgh-* passes "
+                                   "(less the splat) per frame, medians of ", reps, " frames after two"));
+    return {};
+}
+
 rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report) {
     const uint32_t n = args.settings.is_set("vpl.count") ? uint32_t(args.settings.integer("vpl.count"))
                                                           : (args.quick ? 100000u : 1000000u);
     if (n < 1000) return rt::Error{rt::str("bench lgh-update: vpl.count ", n, " (at least 1000)")};
     const int reps = std::max(1, args.repetitions);
     GL_TRY(gpu_part(n, reps, report));
+    GL_TRY(frame_part(n, args.quick ? 10u : 50u, reps, report));
     GL_TRY(cpu_part(n, reps, report));
     return {};
 }
