@@ -245,27 +245,7 @@ rt::Result<LghHandles> add_lgh_build(graph::FrameGraph& g, const LghEnv& env, co
     }
 
     // --- lgh-compact
-    struct CData {
-        BufferHandle header, scratch, args, keys, sums, lights;
-    };
-    const CData& xd = g.add_pass<CData>(
-        pp + "lgh-compact",
-        [&](graph::Builder& b, CData& d) {
-            d.header = b.write(h.header, Access::storage_read_write_compute);
-            d.scratch = b.write(scratch, Access::storage_read_write_compute);
-            d.args = b.read(args, Access::indirect);
-            d.keys = b.read(h.keys, Access::storage_read_compute);
-            d.sums = b.read(h.sums, Access::storage_read_compute);
-            d.lights = b.write(h.lights, Access::storage_write_compute);
-        },
-        [=](graph::PassContext& pc, const CData& d) {
-            Recorder r(*ctx, pc.cmd(), header_buf);
-            record_compact(r, pl, plan, r.address(pc.buffer(d.scratch)), pc.buffer(d.args), sa.keys, sa.sums, sa.lights);
-        });
-    h.header = xd.header;
-    h.lights = xd.lights;
-    h.sums = xd.sums;
-    h.keys = xd.keys;
+    h = add_compact_pass(g, pp + "lgh-compact", env.ctx, pl, plan, header_buf, h, scratch, args);
     g.export_resource(h.header);
     return h;
 }

@@ -409,4 +409,33 @@ void record_compact(Recorder& r, const Pipelines& pl, const Plan& plan, VkDevice
     r.groups(1);
 }
 
+LghHandles add_compact_pass(graph::FrameGraph& g, const std::string& name, vk::Context& ctx, const Pipelines& pl,
+                            const Plan& plan, VkBuffer header, LghHandles h, graph::BufferHandle scratch,
+                            graph::BufferHandle args) {
+    struct CData {
+        graph::BufferHandle header, scratch, args, keys, sums, lights;
+    };
+    vk::Context* c = &ctx;
+    const CData& xd = g.add_pass<CData>(
+        name,
+        [&](graph::Builder& b, CData& d) {
+            d.header = b.write(h.header, graph::Access::storage_read_write_compute);
+            d.scratch = b.write(scratch, graph::Access::storage_read_write_compute);
+            d.args = b.read(args, graph::Access::indirect);
+            d.keys = b.read(h.keys, graph::Access::storage_read_compute);
+            d.sums = b.read(h.sums, graph::Access::storage_read_compute);
+            d.lights = b.write(h.lights, graph::Access::storage_write_compute);
+        },
+        [=](graph::PassContext& pc, const CData& d) {
+            Recorder r(*c, pc.cmd(), header);
+            record_compact(r, pl, plan, r.address(pc.buffer(d.scratch)), pc.buffer(d.args), r.address(pc.buffer(d.keys)),
+                           r.address(pc.buffer(d.sums)), r.address(pc.buffer(d.lights)));
+        });
+    h.header = xd.header;
+    h.lights = xd.lights;
+    h.sums = xd.sums;
+    h.keys = xd.keys;
+    return h;
+}
+
 }  // namespace render::lgh

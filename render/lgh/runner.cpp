@@ -9,16 +9,7 @@ namespace render::lgh {
 rt::Result<LghRun> LghRunner::build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
                                          LghStorage& storage, const LghParams& params, const LghGrid& grid) {
     graph::FrameGraph g(1, 1);
-    graph::ImportedBuffer iv;
-    iv.buffer = vpls.handle();
-    iv.size = vpls.size();
-    graph::ImportedBuffer ic;
-    ic.buffer = count.handle();
-    ic.size = count.size();
-    LghInput in;
-    in.vpls = g.import_buffer("vpls", iv);
-    in.count = g.import_buffer("vpls.count", ic);
-    in.capacity = capacity;
+    LghInput in = import_vpl_input(g, vpls, count, capacity);
     in.grid = grid;
     GL_TRY_ASSIGN(LghHandles h, add_lgh_build(g, LghEnv{ctx_, pipelines_}, in, storage, params));
     (void)h;
@@ -44,6 +35,20 @@ rt::Result<LghRun> LghRunner::build(const vk::Buffer& vpls, const vk::Buffer& co
         return rt::Error{rt::str("lgh build: still over capacity after refitting the storage to ",
                                  storage.capacity().vertices, " vertices (needed ", again.header.required_vertices, ")")};
     return again;
+}
+
+LghInput import_vpl_input(graph::FrameGraph& g, const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity) {
+    graph::ImportedBuffer iv;
+    iv.buffer = vpls.handle();
+    iv.size = vpls.size();
+    graph::ImportedBuffer ic;
+    ic.buffer = count.handle();
+    ic.size = count.size();
+    LghInput in;
+    in.vpls = g.import_buffer("vpls", iv);
+    in.count = g.import_buffer("vpls.count", ic);
+    in.capacity = capacity;
+    return in;
 }
 
 rt::Result<VplBuffers> upload_vpls(vk::Context& ctx, const std::vector<shared::Vpl>& vpls, uint32_t count,

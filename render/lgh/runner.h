@@ -35,6 +35,9 @@ private:
     graph::VulkanBackend backend_;
 };
 
+// The build input of a VPL buffer and its count word (at offset 0) imported into `g` as "vpls", "vpls.count".
+LghInput import_vpl_input(graph::FrameGraph& g, const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity);
+
 // Uploads VPLs and their count word to two new GPU buffers.
 struct VplBuffers {
     vk::Buffer vpls, count;

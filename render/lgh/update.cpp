@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/lgh/gpu_steps.h"
+#include "render/lgh/runner.h"
 #include "render/vk/context.h"
 #include "shared/vpl.h"
 
@@ -366,28 +367,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     h.sums = gd.sums;
 
     // --- lgh-update-compact
-    struct CData {
-        BufferHandle header, scratch, args, keys, sums, lights;
-    };
-    const CData& xd = g.add_pass<CData>(
-        "lgh-update-compact",
-        [&](graph::Builder& b, CData& d) {
-            d.header = b.write(h.header, Access::storage_read_write_compute);
-            d.scratch = b.write(scratch, Access::storage_read_write_compute);
-            d.args = b.read(args, Access::indirect);
-            d.keys = b.read(h.keys, Access::storage_read_compute);
-            d.sums = b.read(h.sums, Access::storage_read_compute);
-            d.lights = b.write(h.lights, Access::storage_write_compute);
-        },
-        [=](graph::PassContext& pc, const CData& d) {
-            Recorder r(*ctx, pc.cmd(), header_buf);
-            record_compact(r, pl, compact_plan, r.address(pc.buffer(d.scratch)), pc.buffer(d.args),
-                           r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)), r.address(pc.buffer(d.lights)));
-        });
-    h.header = xd.header;
-    h.lights = xd.lights;
-    h.keys = xd.keys;
-    h.sums = xd.sums;
+    h = add_compact_pass(g, "lgh-update-compact", env.ctx, pl, compact_plan, header_buf, h, scratch, args);
     g.export_resource(h.header);
     g.export_resource(status);
     g.export_resource(counts);
@@ -399,16 +379,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 rt::Result<LghUpdateRun> GpuLghUpdater::build_once(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
                                                    const LghGrid& grid) {
     graph::FrameGraph g(1, 1);
-    graph::ImportedBuffer iv;
-    iv.buffer = vpls.handle();
-    iv.size = vpls.size();
-    graph::ImportedBuffer ic;
-    ic.buffer = count.handle();
-    ic.size = count.size();
-    LghInput in;
-    in.vpls = g.import_buffer("vpls", iv);
-    in.count = g.import_buffer("vpls.count", ic);
-    in.capacity = capacity;
+    LghInput in = import_vpl_input(g, vpls, count, capacity);
     in.grid = grid;
     const LghEnv env{ctx_, pipelines_};
     GL_TRY_ASSIGN(const LghHandles h, add_lgh_build(g, env, in, storage_, params_));
