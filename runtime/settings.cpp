@@ -35,7 +35,7 @@ const SettingSpec k_table[] = {
     {"lgh.update", T::boolean, "off", 0, 0, "",
      "dynamic LGH update (implies fixed-point sums): when only some emitters change, trace only their light paths again "
      "and update the hierarchy in place from their old and new VPLs instead of rebuilding it (bit-identical to a rebuild "
-     "on the same grid; the uncompacted VPL slots are kept across frames)"},
+     "on the same grid; the uncompacted VPL slots are kept across frames; GPU backend: the CPU backend rebuilds)"},
     {"direct.shadows", T::boolean, "on", 0, 0, "", "shadow rays for the direct lights"},
     {"direct.area_samples", T::integer, "16", 1, 256, "", "shadow-ray samples per area light per pixel"},
     {"direct.many_lights", T::choice, "auto", 0, 0, "auto|on|off",

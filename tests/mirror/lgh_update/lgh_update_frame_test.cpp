@@ -6,6 +6,7 @@
 // again with a rebuild.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "ecs/components/point_light.h"
@@ -149,6 +150,41 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     const auto h3 = buffer_of<shared::LghHeader>(*f3, "lgh.header").at(0);
     EXPECT_LT(h3.flux_exp, h1.flux_exp) << "the new grid's exponent holds the brighter VPLs";
     expect_mirror(*f3, "after the rebuild");
+}
+
+// The update under the full frame: shadow samples, the ratio estimator, interleaving and temporal filtering read
+// the updated hierarchy (its sums now in the second buffer) without a validation message, and the frame is finite.
+TEST_F(GpuTest, UpdatedLghFeedsShadowsInterleaveAndTemporal) {
+    std::vector<ecs::Entity> lights;
+    rt::Scene scene = scene_with_emitters(lights);
+    render::Extractor ex;
+    render::ExtractRequest req;
+    req.width = 32;
+    req.height = 24;
+    req.overrides = update_settings(true);
+    ASSERT_TRUE(req.overrides.set("lgh.shadows", "on").ok());
+    ASSERT_TRUE(req.overrides.set("interleave", "2").ok());
+    auto gpu = render::GpuRenderer::create(ctx());
+    ASSERT_TRUE(gpu.ok());
+    for (uint64_t frame = 0; frame < 3; ++frame) {
+        if (frame > 0) {
+            ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[frame]);
+            tr.position.z += 0.03f;
+            scene.registry.replace<ecs::Transform>(lights[frame], tr);
+        }
+        req.frame = frame;
+        auto snap = ex.extract(scene, req);
+        ASSERT_TRUE(snap.ok());
+        render::FrameRequest fr;
+        fr.exports = {"lgh"};
+        auto f = (*gpu)->render(*snap, fr);
+        ASSERT_TRUE(f.ok()) << f.error().message;
+        if (frame > 0) {
+            EXPECT_EQ(f->counters.at("lgh.updated"), 1.0) << frame;
+            EXPECT_NE(f->plan.find("'temporal'"), std::string::npos) << "temporal filtering from the second frame";
+        }
+        for (float v : f->final.rgba) ASSERT_TRUE(std::isfinite(v));
+    }
 }
 
 // With lgh.update off nothing changes: every emitter is traced again and the hierarchy rebuilt.
