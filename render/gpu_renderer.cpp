@@ -308,6 +308,9 @@ struct GpuRenderer::Impl {
             std::optional<std::vector<uint32_t>> only;
             if (f.update_mode) {
                 GL_TRY(vpl_storage.reserve_slots(ctx, plan.slots));
+                // Slots just allocated (or never traced into): every emitter is traced, even with the VPL inputs
+                // unchanged (lgh.update switched on), so that later partial traces start from what they hold.
+                if (vpl_storage.emitter_keys.size() != plan.emitters.size()) regenerate = plan.paths > 0;
                 const passes::VplInputs& was = vpl_storage.inputs;
                 if (regenerate && was.geometry_version == f.vpl_inputs.geometry_version &&
                     was.vpl_count == f.vpl_inputs.vpl_count && was.seed == f.vpl_inputs.seed)

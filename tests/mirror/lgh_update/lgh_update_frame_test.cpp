@@ -187,6 +187,40 @@ TEST_F(GpuTest, UpdatedLghFeedsShadowsInterleaveAndTemporal) {
     }
 }
 
+// Switching lgh.update on traces every emitter once into the kept slots (the VPLs themselves did not change), so
+// that the next change can be partial.
+TEST_F(GpuTest, SwitchingTheUpdateOnTracesEveryEmitterOnce) {
+    std::vector<ecs::Entity> lights;
+    rt::Scene scene = scene_with_emitters(lights);
+    render::Extractor ex;
+    render::ExtractRequest req;
+    req.width = req.height = 16;
+    req.overrides = update_settings(false);
+    auto gpu = render::GpuRenderer::create(ctx());
+    ASSERT_TRUE(gpu.ok());
+    auto s0 = ex.extract(scene, req);
+    ASSERT_TRUE(s0.ok());
+    ASSERT_TRUE((*gpu)->render(*s0, request()).ok());
+    req.frame = 1;
+    req.overrides = update_settings(true);
+    auto s1 = ex.extract(scene, req);
+    ASSERT_TRUE(s1.ok());
+    auto f1 = (*gpu)->render(*s1, request());
+    ASSERT_TRUE(f1.ok()) << f1.error().message;
+    EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 5.0);
+    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[3]);
+    tr.position.x -= 0.04f;
+    scene.registry.replace<ecs::Transform>(lights[3], tr);
+    req.frame = 2;
+    auto s2 = ex.extract(scene, req);
+    ASSERT_TRUE(s2.ok());
+    auto f2 = (*gpu)->render(*s2, request());
+    ASSERT_TRUE(f2.ok()) << f2.error().message;
+    EXPECT_EQ(f2->counters.at("vpl.regenerated_emitters"), 1.0);
+    EXPECT_EQ(f2->counters.at("lgh.updated"), 1.0);
+    expect_mirror(*f2, "after switching on and one change");
+}
+
 // With lgh.update off nothing changes: every emitter is traced again and the hierarchy rebuilt.
 TEST_F(GpuTest, WithoutTheUpdateAChangedEmitterRebuilds) {
     std::vector<ecs::Entity> lights;
