@@ -12,9 +12,10 @@
 // regenerated slot does). Figures: update_vs_rebuild_<p>_<pattern> =
 // GPU update / GPU rebuild; cpu_update_vs_rebuild_<p>_<pattern> the same on the CPU (host wall clock). Rows: the
 // update's passes, whether the cell occupancy changed, whether it rebuilt, and that the result equals a fresh
-// build bit for bit. Frame part: the renderer on cornell with 50 point-light emitters (--quick: 10) sharing the VPL
-// count, one light moved per frame, lgh.update on and off in alternation: the VPL and LGH passes' time per frame
-// (frame_vpl_lgh_ms_update / _rebuild, their ratio frame_update_vs_rebuild).
+// build bit for bit. Frame part: the renderer on cornell with 100 point-light emitters (--quick: 10) sharing the VPL
+// count (one emitter: 1 % of the VPLs), one light moved per frame, lgh.update on and off in alternation: the VPL
+// and LGH passes' time per frame (frame_vpl_lgh_ms_update / _rebuild, their ratio frame_update_vs_rebuild) and
+// the LGH passes' alone (frame_lgh_update_vs_rebuild).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -287,7 +288,7 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
     struct Run {
         render::Extractor ex;
         std::unique_ptr<render::GpuRenderer> gpu;
-        std::vector<double> ms;
+        std::vector<double> ms, lgh_ms;   // VPL + LGH passes, LGH passes alone
         double regenerated = 0, updated = 0;
     };
     Run runs[2];   // 0: lgh.update=on, 1: off
@@ -314,13 +315,15 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
             GL_TRY_ASSIGN(const render::FrameSnapshot snap, runs[k].ex.extract(scene, req));
             GL_TRY_ASSIGN(const render::FrameOutputs out, runs[k].gpu->render(snap, fr));
             if (frame < 2) continue;
-            double ms = 0;
-            for (const auto& p : out.passes)
+            double ms = 0, lgh_ms = 0;
+            for (const auto& p : out.passes) {
+                // (the splat's passes, lgh-splat*, are the same in both: left out)
+                if (p.name.rfind("lgh-splat", 0) == 0) continue;
                 if (p.name.rfind("vpl-", 0) == 0 || p.name.rfind("lgh-", 0) == 0) ms += p.gpu_ms;
-            // (the splat's passes are lgh-splat*: the same in both, left out)
-            for (const auto& p : out.passes)
-                if (p.name.rfind("lgh-splat", 0) == 0) ms -= p.gpu_ms;
+                if (p.name.rfind("lgh-", 0) == 0) lgh_ms += p.gpu_ms;
+            }
             runs[k].ms.push_back(ms);
+            runs[k].lgh_ms.push_back(lgh_ms);
             runs[k].regenerated += out.counters.at("vpl.regenerated_emitters");
             runs[k].updated += out.counters.at("lgh.updated");
         }
@@ -329,11 +332,15 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
     report.figure("frame_vpl_lgh_ms_update", on);
     report.figure("frame_vpl_lgh_ms_rebuild", off);
     report.figure("frame_update_vs_rebuild", on / off);
+    // The LGH's share alone: the update of one emitter's VPLs against the rebuild of all (with one emitter of 100,
+    // 1 % of the VPLs changed, spread over the room as a light's bounces are).
+    report.figure("frame_lgh_update_vs_rebuild", cli::median(runs[0].lgh_ms) / cli::median(runs[1].lgh_ms));
     for (int k = 0; k < 2; ++k)
         report.rows.push_back(cli::BenchRow{{"device", "gpu frame"},
                                             {"lgh.update", k == 0 ? "on" : "off"},
                                             {"emitters", double(emitters)},
                                             {"vpl_lgh_ms", cli::median(runs[k].ms)},
+                                            {"lgh_ms", cli::median(runs[k].lgh_ms)},
                                             {"regenerated_emitters_per_frame", runs[k].regenerated / double(reps)},
                                             {"updated_frames", runs[k].updated}});
     report.notes.push_back(rt::str("frame: cornell at 160x90 with ", emitters, " point-light emitters sharing vpl.count ",
@@ -348,7 +355,7 @@ rt::Status bench_lgh_update(const cli::BenchArgs& args, cli::BenchReport& report
     if (n < 1000) return rt::Error{rt::str("bench lgh-update: vpl.count ", n, " (at least 1000)")};
     const int reps = std::max(1, args.repetitions);
     GL_TRY(gpu_part(n, reps, report));
-    GL_TRY(frame_part(n, args.quick ? 10u : 50u, reps, report));
+    GL_TRY(frame_part(n, args.quick ? 10u : 100u, reps, report));
     GL_TRY(cpu_part(n, reps, report));
     return {};
 }
