@@ -212,9 +212,9 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
         float radius;
         uint32_t emitter_count, total_paths, seed;
         float ray_epsilon;
-        uint32_t path_offset;
+        uint32_t path_offset, write_empty;
     } gen_push{env.snap.scene_bounds.center(), env.snap.scene_radius, uint32_t(plan.emitters.size()), plan.paths,
-               plan.seed, env.snap.ray_epsilon, 0};
+               plan.seed, env.snap.ray_epsilon, 0, storage.has_slots() ? 1u : 0u};
     // The path ranges traced: all, or those of the emitters traced again.
     std::vector<std::pair<uint32_t, uint32_t>> path_ranges;
     if (only) {

@@ -3,9 +3,10 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_control_flow_attributes : require
 // VPL generation: one light path per invocation (shared/vpl_paths.h), closest hits through the GPU BVH; the
-// VPL of (path, bounce) goes to its own slot, so the later compaction keeps a deterministic order. Slots a path
-// does not fill hold an invalid VPL (NaN position, ignored by the LGH), so a slot range can feed the dynamic LGH
-// update as it is. path_offset: the dispatch covers paths [path_offset, total_paths) (one emitter's paths when
+// VPL of (path, bounce) goes to its own slot, so the later compaction keeps a deterministic order. With
+// write_empty (the persistent slots of lgh.update) slots a path does not fill hold an invalid VPL (NaN position,
+// ignored by the LGH), so a slot range can feed the dynamic LGH update as it is; otherwise only the flags say which
+// slots are filled. path_offset: the dispatch covers paths [path_offset, total_paths) (one emitter's paths when
 // only it is regenerated).
 #include "include/scene.glsl"
 #include "shared/color.h"
@@ -44,6 +45,7 @@ layout(push_constant) uniform Push {
     uint seed;
     float ray_epsilon;
     uint path_offset;
+    uint write_empty;
 } pc;
 
 void main() {
@@ -71,8 +73,10 @@ void main() {
     empty.pad0 = 0u;
     for (uint b = 0u; b < em.max_bounces; ++b) {
         flags[first + b] = 0u;
-        empty.slot = first + b;
-        slots[first + b] = empty;
+        if (pc.write_empty != 0u) {
+            empty.slot = first + b;
+            slots[first + b] = empty;
+        }
     }
     for (uint b = 0u; b < em.max_bounces; ++b) {
         Hit h = bvh_closest_hit(make_ray(origin, 0.0, dir, 3.0e38));
