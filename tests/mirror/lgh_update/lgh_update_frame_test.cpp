@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "ecs/components/point_light.h"
 #include "ecs/components/transform.h"
@@ -56,6 +57,34 @@ render::FrameRequest request() {
     return fr;
 }
 
+void move_light(rt::Scene& scene, ecs::Entity light, glm::vec3 by) {
+    ecs::Transform tr = scene.registry.get<ecs::Transform>(light);
+    tr.position += by;
+    scene.registry.replace<ecs::Transform>(light, tr);
+}
+
+// Frames of one renderer over a changing scene: each next() extracts the scene as it is now (frame after frame) and
+// renders it.
+struct Sequence {
+    render::Extractor ex;
+    render::ExtractRequest req;
+    std::unique_ptr<render::GpuRenderer> gpu;
+    Sequence(render::vk::Context& ctx, int width, int height, const rt::Settings& settings) {
+        req.width = width;
+        req.height = height;
+        req.overrides = settings;
+        req.frame = ~0ull;
+        auto g = render::GpuRenderer::create(ctx);
+        EXPECT_TRUE(g.ok());
+        if (g.ok()) gpu = std::move(*g);
+    }
+    rt::Result<render::FrameOutputs> next(const rt::Scene& scene, const render::FrameRequest& fr = request()) {
+        ++req.frame;
+        GL_TRY_ASSIGN(const render::FrameSnapshot snap, ex.extract(scene, req));
+        return gpu->render(snap, fr);
+    }
+};
+
 // The frame's grid lights against the CPU mirror's fixed-point build of the frame's VPLs on the frame's grid.
 void expect_mirror(const render::FrameOutputs& f, const std::string& when) {
     SCOPED_TRACE(when);
@@ -74,29 +103,16 @@ void expect_mirror(const render::FrameOutputs& f, const std::string& when) {
 TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     std::vector<ecs::Entity> lights;
     rt::Scene scene = scene_with_emitters(lights);
-    render::Extractor ex;
-    render::ExtractRequest req;
-    req.width = req.height = 24;
-    req.overrides = update_settings(true);
-    auto gpu = render::GpuRenderer::create(ctx());
-    ASSERT_TRUE(gpu.ok());
-
-    auto s0 = ex.extract(scene, req);
-    ASSERT_TRUE(s0.ok()) << s0.error().message;
-    auto f0 = (*gpu)->render(*s0, request());
+    Sequence seq(ctx(), 24, 24, update_settings(true));
+    auto f0 = seq.next(scene);
     ASSERT_TRUE(f0.ok()) << f0.error().message;
     EXPECT_NE(f0->plan.find("'lgh-sort'"), std::string::npos);
     EXPECT_EQ(f0->counters.at("vpl.regenerated_emitters"), 5.0);
     expect_mirror(*f0, "first frame");
 
     // One light moves: only its emitter's paths are traced again, and the hierarchy is updated.
-    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[2]);
-    tr.position += glm::vec3(0.04f, -0.05f, 0.03f);
-    scene.registry.replace<ecs::Transform>(lights[2], tr);
-    req.frame = 1;
-    auto s1 = ex.extract(scene, req);
-    ASSERT_TRUE(s1.ok());
-    auto f1 = (*gpu)->render(*s1, request());
+    move_light(scene, lights[2], glm::vec3(0.04f, -0.05f, 0.03f));
+    auto f1 = seq.next(scene);
     ASSERT_TRUE(f1.ok()) << f1.error().message;
     EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 1.0);
     EXPECT_EQ(f1->counters.at("lgh.updated"), 1.0);
@@ -107,14 +123,8 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     expect_mirror(*f1, "after the update");
     // The same VPLs as tracing every emitter again (the slots of the others were kept).
     {
-        render::Extractor fresh_ex;
-        render::ExtractRequest fresh_req = req;
-        fresh_req.frame = 0;
-        auto fs = fresh_ex.extract(scene, fresh_req);
-        ASSERT_TRUE(fs.ok());
-        auto fresh = render::GpuRenderer::create(ctx());
-        ASSERT_TRUE(fresh.ok());
-        auto ff = (*fresh)->render(*fs, request());
+        Sequence fresh(ctx(), 24, 24, update_settings(true));
+        auto ff = fresh.next(scene);
         ASSERT_TRUE(ff.ok()) << ff.error().message;
         EXPECT_EQ(ff->counters.at("vpl.regenerated_emitters"), 5.0);
         EXPECT_EQ(ff->buffers.at("vpls").bytes, f1->buffers.at("vpls").bytes);
@@ -122,10 +132,7 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     EXPECT_NE(f0->images.at("indirect.unshadowed").rgba, f1->images.at("indirect.unshadowed").rgba);
 
     // Nothing changed: no VPL or LGH work at all.
-    req.frame = 2;
-    auto s2 = ex.extract(scene, req);
-    ASSERT_TRUE(s2.ok());
-    auto f2 = (*gpu)->render(*s2, request());
+    auto f2 = seq.next(scene);
     ASSERT_TRUE(f2.ok()) << f2.error().message;
     EXPECT_EQ(f2->counters.at("vpl.regenerated_emitters"), 0.0);
     EXPECT_EQ(f2->counters.at("lgh.updated"), 0.0);
@@ -138,10 +145,7 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     ecs::PointLight pl = scene.registry.get<ecs::PointLight>(lights[1]);
     pl.intensity *= 100.0f;
     scene.registry.replace<ecs::PointLight>(lights[1], pl);
-    req.frame = 3;
-    auto s3 = ex.extract(scene, req);
-    ASSERT_TRUE(s3.ok());
-    auto f3 = (*gpu)->render(*s3, request());
+    auto f3 = seq.next(scene);
     ASSERT_TRUE(f3.ok()) << f3.error().message;
     EXPECT_EQ(f3->counters.at("lgh.update.voided"), 1.0);
     EXPECT_EQ(f3->counters.at("lgh.updated"), 0.0) << "the frame shown is the rebuilt one";
@@ -157,27 +161,15 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
 TEST_F(GpuTest, UpdatedLghFeedsShadowsInterleaveAndTemporal) {
     std::vector<ecs::Entity> lights;
     rt::Scene scene = scene_with_emitters(lights);
-    render::Extractor ex;
-    render::ExtractRequest req;
-    req.width = 32;
-    req.height = 24;
-    req.overrides = update_settings(true);
-    ASSERT_TRUE(req.overrides.set("lgh.shadows", "on").ok());
-    ASSERT_TRUE(req.overrides.set("interleave", "2").ok());
-    auto gpu = render::GpuRenderer::create(ctx());
-    ASSERT_TRUE(gpu.ok());
-    for (uint64_t frame = 0; frame < 3; ++frame) {
-        if (frame > 0) {
-            ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[frame]);
-            tr.position.z += 0.03f;
-            scene.registry.replace<ecs::Transform>(lights[frame], tr);
-        }
-        req.frame = frame;
-        auto snap = ex.extract(scene, req);
-        ASSERT_TRUE(snap.ok());
-        render::FrameRequest fr;
-        fr.exports = {"lgh"};
-        auto f = (*gpu)->render(*snap, fr);
+    rt::Settings settings = update_settings(true);
+    ASSERT_TRUE(settings.set("lgh.shadows", "on").ok());
+    ASSERT_TRUE(settings.set("interleave", "2").ok());
+    Sequence seq(ctx(), 32, 24, settings);
+    render::FrameRequest fr;
+    fr.exports = {"lgh"};
+    for (size_t frame = 0; frame < 3; ++frame) {
+        if (frame > 0) move_light(scene, lights[frame], glm::vec3(0.0f, 0.0f, 0.03f));
+        auto f = seq.next(scene, fr);
         ASSERT_TRUE(f.ok()) << f.error().message;
         if (frame > 0) {
             EXPECT_EQ(f->counters.at("lgh.updated"), 1.0) << frame;
@@ -192,29 +184,14 @@ TEST_F(GpuTest, UpdatedLghFeedsShadowsInterleaveAndTemporal) {
 TEST_F(GpuTest, SwitchingTheUpdateOnTracesEveryEmitterOnce) {
     std::vector<ecs::Entity> lights;
     rt::Scene scene = scene_with_emitters(lights);
-    render::Extractor ex;
-    render::ExtractRequest req;
-    req.width = req.height = 16;
-    req.overrides = update_settings(false);
-    auto gpu = render::GpuRenderer::create(ctx());
-    ASSERT_TRUE(gpu.ok());
-    auto s0 = ex.extract(scene, req);
-    ASSERT_TRUE(s0.ok());
-    ASSERT_TRUE((*gpu)->render(*s0, request()).ok());
-    req.frame = 1;
-    req.overrides = update_settings(true);
-    auto s1 = ex.extract(scene, req);
-    ASSERT_TRUE(s1.ok());
-    auto f1 = (*gpu)->render(*s1, request());
+    Sequence seq(ctx(), 16, 16, update_settings(false));
+    ASSERT_TRUE(seq.next(scene).ok());
+    seq.req.overrides = update_settings(true);
+    auto f1 = seq.next(scene);
     ASSERT_TRUE(f1.ok()) << f1.error().message;
     EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 5.0);
-    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[3]);
-    tr.position.x -= 0.04f;
-    scene.registry.replace<ecs::Transform>(lights[3], tr);
-    req.frame = 2;
-    auto s2 = ex.extract(scene, req);
-    ASSERT_TRUE(s2.ok());
-    auto f2 = (*gpu)->render(*s2, request());
+    move_light(scene, lights[3], glm::vec3(-0.04f, 0.0f, 0.0f));
+    auto f2 = seq.next(scene);
     ASSERT_TRUE(f2.ok()) << f2.error().message;
     EXPECT_EQ(f2->counters.at("vpl.regenerated_emitters"), 1.0);
     EXPECT_EQ(f2->counters.at("lgh.updated"), 1.0);
@@ -225,22 +202,10 @@ TEST_F(GpuTest, SwitchingTheUpdateOnTracesEveryEmitterOnce) {
 TEST_F(GpuTest, WithoutTheUpdateAChangedEmitterRebuilds) {
     std::vector<ecs::Entity> lights;
     rt::Scene scene = scene_with_emitters(lights);
-    render::Extractor ex;
-    render::ExtractRequest req;
-    req.width = req.height = 16;
-    req.overrides = update_settings(false);
-    auto gpu = render::GpuRenderer::create(ctx());
-    ASSERT_TRUE(gpu.ok());
-    auto s0 = ex.extract(scene, req);
-    ASSERT_TRUE(s0.ok());
-    ASSERT_TRUE((*gpu)->render(*s0, request()).ok());
-    ecs::Transform tr = scene.registry.get<ecs::Transform>(lights[0]);
-    tr.position.y += 0.05f;
-    scene.registry.replace<ecs::Transform>(lights[0], tr);
-    req.frame = 1;
-    auto s1 = ex.extract(scene, req);
-    ASSERT_TRUE(s1.ok());
-    auto f1 = (*gpu)->render(*s1, request());
+    Sequence seq(ctx(), 16, 16, update_settings(false));
+    ASSERT_TRUE(seq.next(scene).ok());
+    move_light(scene, lights[0], glm::vec3(0.0f, 0.05f, 0.0f));
+    auto f1 = seq.next(scene);
     ASSERT_TRUE(f1.ok()) << f1.error().message;
     EXPECT_EQ(f1->counters.at("vpl.regenerated_emitters"), 5.0);
     EXPECT_EQ(f1->counters.at("lgh.updated"), 0.0);
