@@ -98,12 +98,9 @@ struct GpuRenderer::Impl {
     passes::VplStorage vpl_storage;
     lgh::LghStorage lgh_storage;
     lgh::LghParams lgh_params;          // of the hierarchy in lgh_storage
-    // The dynamic update (setting lgh.update, render/lgh/update.h): its state, whether lgh_storage holds a hierarchy
-    // on the update grid with its cell counts, the grid's headroom, and a rebuild forced by a void update.
+    // The dynamic update (setting lgh.update, render/lgh/update.h): its state (with the update grid of the hierarchy
+    // in lgh_storage, if it is on one), and a rebuild forced by a void update.
     lgh::LghUpdateState lgh_update_state;
-    bool lgh_update_grid = false;
-    uint32_t lgh_max_valid = 0;
-    float lgh_max_flux = 0.0f;
     bool force_lgh_rebuild = false;
     uint32_t lgh_voided = 0;   // void updates of the frame being rendered (counter lgh.update.voided)
     uint32_t frame_regenerated = 0;   // emitters traced again for the frame being rendered
@@ -138,7 +135,7 @@ struct GpuRenderer::Impl {
     rt::Result<lgh::LghHandles> lgh_for(graph::FrameGraph& g, passes::PassEnv& env, const passes::VplHandles& v,
                                         const lgh::LghParams& params, bool update_mode) {
         const bool same = lgh_storage.built() && params == lgh_params && lgh_storage.capacity().vpls >= v.capacity &&
-                          !force_lgh_rebuild && (!update_mode || lgh_update_grid);
+                          !force_lgh_rebuild && (!update_mode || lgh_update_state.has_grid());
         if (!v.generated && same) return lgh::import_lgh(g, lgh_storage);
         if (update_mode && v.partial && same) {
             lgh::LghUpdateInput in;
@@ -147,8 +144,6 @@ struct GpuRenderer::Impl {
             in.paired = true;   // new slot i replaces old slot i
             in.count = v.count;
             in.count_capacity = v.capacity;
-            in.max_valid = lgh_max_valid;
-            in.max_flux = lgh_max_flux;
             GL_TRY_ASSIGN(lgh::LghHandles h, lgh::add_lgh_update(g, lgh::LghEnv{ctx, pipelines}, in, lgh_storage,
                                                                  lgh_update_state, params));
             h.updated = true;
@@ -311,10 +306,11 @@ struct GpuRenderer::Impl {
                 // Slots just allocated (or never traced into): every emitter is traced, even with the VPL inputs
                 // unchanged (lgh.update switched on), so that later partial traces start from what they hold.
                 if (vpl_storage.emitter_keys.size() != plan.emitters.size()) regenerate = plan.paths > 0;
+                f.vpl_keys = passes::emitter_keys_of(plan, snap);
                 const passes::VplInputs& was = vpl_storage.inputs;
                 if (regenerate && was.geometry_version == f.vpl_inputs.geometry_version &&
                     was.vpl_count == f.vpl_inputs.vpl_count && was.seed == f.vpl_inputs.seed)
-                    only = passes::changed_emitters(plan, snap, vpl_storage);
+                    only = passes::changed_emitters(f.vpl_keys, vpl_storage);
                 if (only && only->empty()) {   // no emitter's light changed (another light did): nothing to trace
                     regenerate = false;
                     vpl_storage.inputs = f.vpl_inputs;
@@ -323,7 +319,6 @@ struct GpuRenderer::Impl {
             } else if (vpl_storage.has_slots()) {
                 vpl_storage.release_slots();
             }
-            f.vpl_keys = passes::emitter_keys_of(plan, snap);
             GL_TRY_ASSIGN(f.vpls, passes::add_vpls(g, env, plan, vpl_storage, regenerate, f.counters,
                                                    only ? &*only : nullptr));
             f.regenerated_emitters = !regenerate ? 0u : only ? uint32_t(only->size()) : uint32_t(plan.emitters.size());
@@ -610,9 +605,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             std::string reason = lgh::update_refusal(status);
             if (reason.empty() && hdr.overflow) {
                 reason = "the new layout outgrew the storage";
-                lgh::LghCapacity c = m.lgh_storage.capacity();
-                c.vertices = uint32_t(std::min<uint64_t>(uint64_t(hdr.required_vertices) * 3 / 2 + 64, 0xffffffffu));
-                GL_TRY(m.lgh_storage.reserve(m.ctx, c));
+                GL_TRY(m.lgh_storage.reserve(m.ctx, lgh::update_capacity(m.lgh_storage.capacity(), hdr.required_vertices)));
             }
             out.counters["lgh.update.status"] = status;
             if (!reason.empty()) {
@@ -623,14 +616,10 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
                 rt::log_info("lgh update void (", reason, "): the frame is rendered again with a rebuild");
             }
         }
-        if (f.lgh->rebuilt && f.update_mode) {
-            m.lgh_update_grid = true;
+        if (f.lgh->rebuilt) {
             m.force_lgh_rebuild = false;
-            m.lgh_max_valid = shared::lgh_update_max_valid(hdr.valid_vpls);
-            m.lgh_max_flux = 2.0f * hdr.max_flux;
-        } else if (f.lgh->rebuilt) {
-            m.lgh_update_grid = false;
-            m.force_lgh_rebuild = false;
+            if (f.update_mode) m.lgh_update_state.set_grid(hdr);
+            else m.lgh_update_state.clear_grid();
         }
         const uint64_t bytes = m.lgh_storage.bytes();
         // Read before fit(): a refit reallocates the storage and its contents are gone.
@@ -643,11 +632,8 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
             // Room for the vertices updates add: 1.5 x what the build needed (fit() would leave 10 %); a refit
             // reallocates, so the frame is rendered again.
             m.lgh_params = f.lgh_params;
-            const uint64_t want = uint64_t(hdr.required_vertices) * 3 / 2 + 64;
-            if (hdr.overflow || m.lgh_storage.capacity().vertices > 2 * want) {
-                lgh::LghCapacity c = m.lgh_storage.capacity();
-                c.vertices = uint32_t(std::min<uint64_t>(want, 0xffffffffu));
-                GL_TRY(m.lgh_storage.reserve(m.ctx, c));
+            if (lgh::update_refit_needed(m.lgh_storage.capacity(), hdr)) {
+                GL_TRY(m.lgh_storage.reserve(m.ctx, lgh::update_capacity(m.lgh_storage.capacity(), hdr.required_vertices)));
                 GL_TRY(m.lgh_update_state.reserve(m.ctx, m.lgh_storage.capacity()));
                 lgh_overflowed = true;
                 m.temporal.invalidate();

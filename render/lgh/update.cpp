@@ -99,7 +99,23 @@ std::string update_refusal(uint32_t status) {
     return {};
 }
 
+LghCapacity update_capacity(const LghCapacity& cap, uint32_t required_vertices) {
+    LghCapacity c = cap;
+    c.vertices = uint32_t(std::min<uint64_t>(uint64_t(required_vertices) * 3 / 2 + 64, 0xffffffffu));
+    return c;
+}
+
+bool update_refit_needed(const LghCapacity& cap, const shared::LghHeader& built) {
+    return built.overflow || cap.vertices > 2ull * update_capacity(cap, built.required_vertices).vertices;
+}
+
 // --- LghUpdateState
+
+void LghUpdateState::set_grid(const shared::LghHeader& built) {
+    has_grid_ = true;
+    max_valid_ = shared::lgh_update_max_valid(built.valid_vpls);
+    max_flux_ = 2.0f * built.max_flux;
+}
 
 rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity) {
     const uint64_t sums = std::max<uint64_t>(capacity.vertices, 1) * sums_bytes_per_vertex(Accumulation::fixed64);
@@ -196,6 +212,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     if (params.accumulation != Accumulation::fixed64 || storage.capacity().accumulation != Accumulation::fixed64)
         return rt::Error{"lgh update: the dynamic update needs fixed-point sums (lgh.deterministic=on)"};
     if (!storage.built()) return rt::Error{"lgh update: the storage holds no hierarchy to update"};
+    if (!state.has_grid()) return rt::Error{"lgh update: the storage's hierarchy was not built on an update grid"};
     if ((input.removed.count && !input.removed.vpls.valid()) || (input.added.count && !input.added.vpls.valid()))
         return rt::Error{"lgh update: a changed-VPL buffer handle is invalid"};
     const uint64_t changed = uint64_t(input.removed.count) + input.added.count;
@@ -222,6 +239,8 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     vk::Context* ctx = &env.ctx;
     const VkBuffer header_buf = storage.header().handle();
     const LghUpdateInput in = input;
+    const uint32_t max_valid = state.max_valid();
+    const float max_flux = state.max_flux();
     const uint64_t words_bytes = (uint64_t(plan.bitmap.total_words) + 1) * 4;
     const uint32_t n_changed = uint32_t(changed);
 
@@ -261,7 +280,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                                  r.address(pc.buffer(d.counts)), r.address(pc.buffer(d.bits)),
                                  r.address(pc.buffer(d.status)), in.removed.count, in.added.count, in.vpl_count,
-                                 in.max_valid, in.max_flux, cap.max_levels, in.paired ? 1u : 0u,
+                                 max_valid, max_flux, cap.max_levels, in.paired ? 1u : 0u,
                                  d.count.valid() ? r.address(pc.buffer(d.count)) + in.count_offset : 0,
                                  in.count_capacity};
             for (uint32_t mode = 0; mode < 3; ++mode) {
@@ -394,6 +413,11 @@ rt::Result<LghUpdateRun> GpuLghUpdater::build_once(const vk::Buffer& vpls, const
     return run;
 }
 
+rt::Status GpuLghUpdater::grow(uint32_t required_vertices) {
+    GL_TRY(storage_.reserve(ctx_, update_capacity(storage_.capacity(), required_vertices)));
+    return state_.reserve(ctx_, storage_.capacity());
+}
+
 rt::Result<LghUpdateRun> GpuLghUpdater::build_on(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
                                                  const LghGrid& grid) {
     capacity = std::max(capacity, 1u);
@@ -401,12 +425,8 @@ rt::Result<LghUpdateRun> GpuLghUpdater::build_on(const vk::Buffer& vpls, const v
         GL_TRY(storage_.reserve(ctx_, estimate_capacity(capacity, Accumulation::fixed64)));
     GL_TRY(state_.reserve(ctx_, storage_.capacity()));
     GL_TRY_ASSIGN(LghUpdateRun run, build_once(vpls, count, capacity, grid));
-    if (run.header.overflow) {
-        // Vertices with room for updates (LghStorage::fit would leave 10 %): 1.5 x what the build needed.
-        LghCapacity c = storage_.capacity();
-        c.vertices = uint32_t(std::min<uint64_t>(uint64_t(run.header.required_vertices) * 3 / 2 + 64, 0xffffffffu));
-        GL_TRY(storage_.reserve(ctx_, c));
-        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
+    if (update_refit_needed(storage_.capacity(), run.header)) {
+        GL_TRY(grow(run.header.required_vertices));
         GL_TRY_ASSIGN(LghUpdateRun again, build_once(vpls, count, capacity, grid));
         if (again.header.overflow)
             return rt::Error{rt::str("lgh update: still over capacity after growing the storage to ",
@@ -414,22 +434,8 @@ rt::Result<LghUpdateRun> GpuLghUpdater::build_on(const vk::Buffer& vpls, const v
         again.timings.insert(again.timings.begin(), run.timings.begin(), run.timings.end());
         run = std::move(again);
     }
-    // Room for the vertices updates add, without the 4x of a first guess (the update's layout and compaction
-    // passes cost per stored vertex of capacity): 1.5 x what the build needed.
-    if (uint64_t(storage_.capacity().vertices) > 2ull * run.header.required_vertices + 1024) {
-        LghCapacity c = storage_.capacity();
-        c.vertices = uint32_t(uint64_t(run.header.required_vertices) * 3 / 2 + 64);
-        GL_TRY(storage_.reserve(ctx_, c));
-        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
-        GL_TRY_ASSIGN(LghUpdateRun again, build_once(vpls, count, capacity, grid));
-        again.timings.insert(again.timings.begin(), run.timings.begin(), run.timings.end());
-        run = std::move(again);
-    }
     header_ = run.header;
-    if (grid.mode == LghGrid::Mode::update) {
-        max_valid_ = shared::lgh_update_max_valid(header_.valid_vpls);
-        max_flux_ = 2.0f * header_.max_flux;
-    }
+    if (grid.mode == LghGrid::Mode::update) state_.set_grid(header_);
     return run;
 }
 
@@ -467,8 +473,6 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
                                                       : LghChange{g.import_buffer("lgh.update.added", ia), 0, n_added};
         in.vpl_count = vpl_count;
         in.paired = paired;
-        in.max_valid = max_valid_;
-        in.max_flux = max_flux_;
         GL_TRY_ASSIGN(const LghHandles h, add_lgh_update(g, LghEnv{ctx_, pipelines_}, in, storage_, state_, params_));
         (void)h;
         GL_TRY(g.compile());
@@ -486,10 +490,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
         reason = rt::str("the new layout needs ", run.header.required_vertices, " vertices, the storage holds ",
                          storage_.capacity().vertices);
         same_grid = true;
-        LghCapacity c = storage_.capacity();
-        c.vertices = uint32_t(std::min<uint64_t>(uint64_t(run.header.required_vertices) * 3 / 2 + 64, 0xffffffffu));
-        GL_TRY(storage_.reserve(ctx_, c));
-        GL_TRY(state_.reserve(ctx_, storage_.capacity()));
+        GL_TRY(grow(run.header.required_vertices));
     }
     if (reason.empty()) {
         header_ = run.header;

@@ -45,6 +45,13 @@ inline constexpr uint32_t k_update_grid_refused = 8;
 // Why a status word voids an update ("" when it does not).
 std::string update_refusal(uint32_t status);
 
+// The capacity a storage for updates is reserved with: `cap` with 1.5 x the vertices its hierarchy needs (room for
+// the vertices updates add, where LghStorage::fit leaves 10 %).
+LghCapacity update_capacity(const LghCapacity& cap, uint32_t required_vertices);
+// After a build for updates: whether its storage must be reserved again with update_capacity (the build overflowed,
+// or the storage holds over twice that: the update's layout and compaction cost per vertex of capacity).
+bool update_refit_needed(const LghCapacity& cap, const shared::LghHeader& built);
+
 // The update's persistent buffers beside an LghStorage: the per-cell VPL counts, the status word and a second
 // raw-sums buffer of the storage's size (the update writes the re-laid-out sums there; swap_sums_with() then
 // exchanges it with the storage's).
@@ -65,7 +72,19 @@ public:
     rt::Result<uint32_t> read_status(vk::Context& ctx) const;
     rt::Result<std::vector<uint32_t>> read_counts(vk::Context& ctx) const;
 
+    // The grid the storage's hierarchy was built on for updates (LghGrid::Mode::update) and its headroom:
+    // shared::lgh_update_max_valid(valid) VPLs of flux up to 2 x the largest flux of that build. add_lgh_update
+    // needs one; clear_grid() after a build on another grid.
+    void set_grid(const shared::LghHeader& built);
+    void clear_grid() { has_grid_ = false; }
+    bool has_grid() const { return has_grid_; }
+    uint32_t max_valid() const { return max_valid_; }
+    float max_flux() const { return max_flux_; }
+
 private:
+    bool has_grid_ = false;
+    uint32_t max_valid_ = 0;
+    float max_flux_ = 0.0f;
     vk::Buffer counts_, status_, spare_;
     uint32_t max_levels_ = 0;
     graph::ResourceState states_[2], spare_state_;
@@ -89,15 +108,12 @@ struct LghUpdateInput {
     // added[i] replaces removed[i] (equal counts): a regenerated slot, a moved or re-coloured VPL. A pair within one
     // level-1 cell then costs one difference per corner instead of a removal and an addition.
     bool paired = false;
-    // The grid's headroom (from the header of the build for updates): shared::lgh_update_max_valid(valid) VPLs of
-    // flux up to 2 x its largest flux.
-    uint32_t max_valid = 0;
-    float max_flux = 0.0f;
 };
 
-// Adds the update passes (above: lgh-update-cells, -layout, -level1, -gather, -compact) for a storage built with LghGrid::Mode::update and its state (reserved for the
-// storage's capacity). After the frame: storage.end_frame(graph, false), state.end_frame(graph),
-// state.swap_sums_with(storage). Errors: float sums, a storage not built, an input buffer handle invalid.
+// Adds the update passes (above: lgh-update-cells, -layout, -level1, -gather, -compact) for a storage built with
+// LghGrid::Mode::update and its state (reserved for the storage's capacity, its grid set: LghUpdateState::set_grid).
+// After the frame: storage.end_frame(graph, false), state.end_frame(graph), state.swap_sums_with(storage). Errors:
+// float sums, a storage not built or not on an update grid, an input buffer handle invalid.
 rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& graph, const LghEnv& env, const LghUpdateInput& input,
                                       LghStorage& storage, LghUpdateState& state, const LghParams& params);
 
@@ -144,6 +160,8 @@ private:
     // vertices it needed when it overflowed.
     rt::Result<LghUpdateRun> build_on(const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity,
                                       const LghGrid& grid);
+    // Reserves the storage (and the state) with update_capacity for `required_vertices`.
+    rt::Status grow(uint32_t required_vertices);
     vk::Context& ctx_;
     passes::PipelineCache& pipelines_;
     graph::VulkanBackend backend_;
@@ -152,8 +170,6 @@ private:
     LghStorage storage_;
     LghUpdateState state_;
     shared::LghHeader header_{};
-    uint32_t max_valid_ = 0;   // the grid's headroom, from the last build
-    float max_flux_ = 0.0f;
 };
 
 }  // namespace render::lgh

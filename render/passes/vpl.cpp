@@ -101,10 +101,8 @@ std::vector<std::string> emitter_keys_of(const VplPlan& plan, const FrameSnapsho
     return keys;
 }
 
-std::optional<std::vector<uint32_t>> changed_emitters(const VplPlan& plan, const FrameSnapshot& snap,
-                                                      const VplStorage& storage) {
-    if (!storage.has_slots() || storage.emitter_keys.size() != plan.emitters.size()) return std::nullopt;
-    const std::vector<std::string> now = emitter_keys_of(plan, snap);
+std::optional<std::vector<uint32_t>> changed_emitters(const std::vector<std::string>& now, const VplStorage& storage) {
+    if (!storage.has_slots() || storage.emitter_keys.size() != now.size()) return std::nullopt;
     std::vector<uint32_t> changed;
     for (size_t i = 0; i < now.size(); ++i) {
         const std::string& was = storage.emitter_keys[i];

@@ -86,11 +86,11 @@ VplInputs vpl_inputs_of(const FrameSnapshot& snap);
 // slots aside, and "vpl-changed" copies their new slots out (VplHandles::removed, ::added).
 rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPlan& plan, VplStorage& storage,
                                 bool regenerate, BufferHandle& counters, const std::vector<uint32_t>* only = nullptr);
-// The emitters whose slots must be traced again for `plan` (what VplStorage::emitter_keys says they were
-// traced from), or nullopt when every emitter must (another slot layout, or no persistent slots).
-std::optional<std::vector<uint32_t>> changed_emitters(const VplPlan& plan, const FrameSnapshot& snap,
-                                                      const VplStorage& storage);
-// The keys changed_emitters compares, for `plan`.
+// What each emitter of `plan` traces its slots from: its GpuEmitter and its light's GpuLight, as bytes.
 std::vector<std::string> emitter_keys_of(const VplPlan& plan, const FrameSnapshot& snap);
+// The emitters whose keys (emitter_keys_of this frame's plan) differ from what VplStorage::emitter_keys says their
+// slots were traced from, or nullopt when every emitter must be traced (another slot layout, or no persistent
+// slots).
+std::optional<std::vector<uint32_t>> changed_emitters(const std::vector<std::string>& keys, const VplStorage& storage);
 
 }  // namespace render::passes
