@@ -61,11 +61,12 @@ ShadowSelection cpu_shadow_select(const GBufferImages& g, std::span<const shared
                     const shared::GridLight& gl = lights[id];
                     const glm::vec3 intensity = gl.intensity * scale;
                     // The splat's test: only lights that add light here are candidates.
-                    const glm::vec3 c = shared::lgh_splat_radiance(sp, gl.level, gl.centre, gl.normal, intensity, p, nr, a);
+                    const glm::vec3 c = shared::lgh_splat_radiance(sp, gl.level, gl.centre, gl.normal, gl.normal_abs, intensity,
+                                                                         p, nr, a);
                     if (!(c.x + c.y + c.z > 0.0f)) return;
                     for (uint32_t m = 0; m < k; ++m) {
-                        const shared::ShadowCandidate cand = shared::shadow_candidate(
-                            sp, shp, pixel, m, id, gl.level, gl.centre, gl.normal, intensity, gl.spread, p, nr, a);
+                        const shared::ShadowCandidate cand =
+                            shared::shadow_candidate(sp, shp, pixel, m, id, gl, intensity, p, nr, a);
                         if (!(cand.weight > 0.0f)) continue;
                         sel.sums[i * k + m] += cand.weight;
                         const uint64_t key = (uint64_t(shared::shadow_key_bits(cand)) << 32) | id;
@@ -100,8 +101,8 @@ ShadowTrace cpu_shadow_trace(const GBufferImages& g, std::span<const shared::Gri
                     const shared::GridLight& gl = lights[id];
                     const uint32_t pixel =
                         interleave ? shared::interleave_hash_pixel(*interleave, glm::uvec2(x, y)) : uint32_t(i);
-                    const shared::ShadowCandidate c = shared::shadow_candidate(
-                        sp, shp, pixel, m, id, gl.level, gl.centre, gl.normal, gl.intensity * scale, gl.spread, p, n, a);
+                    const shared::ShadowCandidate c =
+                        shared::shadow_candidate(sp, shp, pixel, m, id, gl, gl.intensity * scale, p, n, a);
                     const glm::vec3 ue = shared::shadow_unshadowed_estimate(c, sel.sums[i * k + m]);
                     if (!(ue.x + ue.y + ue.z > 0.0f)) continue;
                     u += ue;

@@ -12,7 +12,7 @@ namespace {
 
 // One point light of the splat: a grid light, or a raw VPL as a level-0 light.
 struct SplatLight {
-    glm::vec3 centre, normal, intensity;
+    glm::vec3 centre, normal, normal_abs, intensity;
     uint32_t level;
     uint32_t tile;
 };
@@ -54,12 +54,13 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
     for (size_t i = 0; i < lights.size(); ++i) {
         const shared::GridLight& l = lights[i];
         if (l.level >= 1 && l.level <= shared::k_lgh_max_levels)
-            by_level[l.level].push_back({l.centre, l.normal, l.intensity * scale, l.level, light_tiles[i]});
+            by_level[l.level].push_back(
+                {l.centre, l.normal, l.normal_abs, l.intensity * scale, l.level, light_tiles[i]});
     }
     if (params.min_level == 0)
         for (size_t i = 0; i < vpls.size(); ++i)
-            by_level[0].push_back({vpls[i].position, vpls[i].normal, vpls[i].flux * scale, 0u,
-                                   shared::interleave_light_tile(n, uint32_t(i))});
+            by_level[0].push_back({vpls[i].position, vpls[i].normal, glm::abs(vpls[i].normal),
+                                   vpls[i].flux * scale, 0u, shared::interleave_light_tile(n, uint32_t(i))});
     std::vector<SplatLight> all;
     std::vector<LghLightIndex> index;
     for (uint32_t l = 0; l < by_level.size(); ++l) {
@@ -87,7 +88,8 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
                 li.for_each_near(p, [&](uint32_t id) {
                     const SplatLight& l = all[id];
                     if (l.tile != tile) return;
-                    const glm::vec3 c = shared::lgh_splat_radiance(params, l.level, l.centre, l.normal, l.intensity, p, n, a);
+                    const glm::vec3 c =
+                        shared::lgh_splat_radiance(params, l.level, l.centre, l.normal, l.normal_abs, l.intensity, p, n, a);
                     sum += c;
                     count += c.x + c.y + c.z > 0.0f ? 1u : 0u;
                 });

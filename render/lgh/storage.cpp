@@ -137,17 +137,13 @@ rt::Result<std::vector<uint32_t>> LghStorage::read_keys(vk::Context& ctx, const 
 rt::Result<std::vector<shared::LghSums>> LghStorage::read_sums(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::float32)
         return rt::Error{"LGH storage: read_sums() of a fixed-point hierarchy (use read_fixed)"};
-    GL_TRY_ASSIGN(auto out, vk::download_vector<shared::LghSums>(ctx, sums_, std::min(h.vertices, capacity_.vertices)));
-    for (auto& s : out) s.s2.w = s.s3.w = s.s4.w = 0.0f;   // never stored (shaders/lgh/sums.glsl)
-    return out;
+    return vk::download_vector<shared::LghSums>(ctx, sums_, std::min(h.vertices, capacity_.vertices));
 }
 
 rt::Result<std::vector<shared::LghFixed>> LghStorage::read_fixed(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::fixed64)
         return rt::Error{"LGH storage: read_fixed() of a float hierarchy (use read_sums)"};
-    GL_TRY_ASSIGN(auto out, vk::download_vector<shared::LghFixed>(ctx, sums_, std::min(h.vertices, capacity_.vertices)));
-    for (auto& f : out) f.s2.w = f.s3.w = f.s4.w = 0;
-    return out;
+    return vk::download_vector<shared::LghFixed>(ctx, sums_, std::min(h.vertices, capacity_.vertices));
 }
 
 rt::Result<bool> LghStorage::fit(vk::Context& ctx, const shared::LghHeader& h) {

@@ -9,7 +9,7 @@
 //   bits    uint[total_words + 1]    levels' occupancy, concatenated: level-1 cells, then levels 1..L
 //   ranks   uint[total_words + 1]    exclusive prefix popcount of bits (ranks[total_words] = all set bits)
 //   keys    uint[vertices]           packed grid coordinates (shared::lgh_pack_vertex), storage order
-//   sums    shared::LghSums[vertices] (LghFixed in fixed point), s0..s4 per vertex (.w of s2..s4 unused)
+//   sums    shared::LghSums[vertices] (LghFixed in fixed point), s0..s4 per vertex (shaders/shared/lgh.h)
 //   lights  shared::GridLight[vertices], header.lights of them valid, level by level
 #pragma once
 #include <string>

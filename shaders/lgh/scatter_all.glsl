@@ -13,21 +13,21 @@ layout(push_constant, scalar) uniform Push {
     uint level;
 } pc;
 
-// Adds v (its first `components` values) to field r of vertex vi (shaders/lgh/sums.glsl's layout).
-void add4(uint vi, uint r, vec4 v, uint components, int e0, int e3) {
+// Adds v to field r of vertex vi (shaders/lgh/sums.glsl's layout); fixed point: .xyz scaled by 2^e0, .w by 2^e3.
+void add4(uint vi, uint r, vec4 v, int e0, int e3) {
     uint i = 20u * vi + 4u * r;
 #if LGH_FIXED
     Int64Ref s = Int64Ref(pc.sums);
     atomicAdd(s.v[i], lgh_q(v.x, e0));
     atomicAdd(s.v[i + 1u], lgh_q(v.y, e0));
     atomicAdd(s.v[i + 2u], lgh_q(v.z, e0));
-    if (components == 4u) atomicAdd(s.v[i + 3u], lgh_q(v.w, e3));
+    atomicAdd(s.v[i + 3u], lgh_q(v.w, e3));
 #else
     FloatRef s = FloatRef(pc.sums);
     atomicAdd(s.v[i], v.x);
     atomicAdd(s.v[i + 1u], v.y);
     atomicAdd(s.v[i + 2u], v.z);
-    if (components == 4u) atomicAdd(s.v[i + 3u], v.w);
+    atomicAdd(s.v[i + 3u], v.w);
 #endif
 }
 
@@ -50,10 +50,10 @@ void main() {
         uint vi = lgh_rank(bits, ranks, bit) - hdr.cells;
         if (vi >= hdr.vertices) continue;
         LghSums s = lgh_contribution(f, ob, v.flux, lum, v.normal);
-        add4(vi, 0u, s.s0, 4u, fe, we);
-        add4(vi, 1u, s.s1, 4u, fe, fe);
-        add4(vi, 2u, s.s2, 3u, fe, fe);
-        add4(vi, 3u, s.s3, 3u, fe, fe);
-        add4(vi, 4u, s.s4, 3u, we, we);
+        add4(vi, 0u, s.s0, fe, we);
+        add4(vi, 1u, s.s1, fe, fe);
+        add4(vi, 2u, s.s2, fe, fe);
+        add4(vi, 3u, s.s3, fe, fe);
+        add4(vi, 4u, s.s4, we, fe);
     }
 }

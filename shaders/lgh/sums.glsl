@@ -1,7 +1,6 @@
 // The raw sums of a vertex in storage: one record per vertex, s0..s4 one after the other (5 x vec4 = 80 B, or
 // 5 x i64vec4 = 160 B with LGH_FIXED; array-of-structures, so a vertex is one or two cache lines), and the
-// accumulator type the build adds contributions into (LghSums, or LghFixed with LGH_FIXED). The .w of s2, s3
-// and s4 is unused: it is neither loaded nor stored (17 of the 20 values).
+// accumulator type the build adds contributions into (LghSums, or LghFixed with LGH_FIXED).
 #ifndef LGH_SUMS_GLSL
 #define LGH_SUMS_GLSL
 #include "shared/lgh_fixed.h"
@@ -14,17 +13,17 @@ LghFixed lgh_load_at(uint64_t a) {
     LghFixed f;
     f.s0 = I64vec4Ref(a).v[0];
     f.s1 = I64vec4Ref(a).v[1];
-    f.s2 = i64vec4(I64vec3Ref(a + 64UL).v[0], int64_t(0));
-    f.s3 = i64vec4(I64vec3Ref(a + 96UL).v[0], int64_t(0));
-    f.s4 = i64vec4(I64vec3Ref(a + 128UL).v[0], int64_t(0));
+    f.s2 = I64vec4Ref(a).v[2];
+    f.s3 = I64vec4Ref(a).v[3];
+    f.s4 = I64vec4Ref(a).v[4];
     return f;
 }
 void lgh_store_at(uint64_t a, LghFixed f) {
     I64vec4Ref(a).v[0] = f.s0;
     I64vec4Ref(a).v[1] = f.s1;
-    I64vec3Ref(a + 64UL).v[0] = f.s2.xyz;
-    I64vec3Ref(a + 96UL).v[0] = f.s3.xyz;
-    I64vec3Ref(a + 128UL).v[0] = f.s4.xyz;
+    I64vec4Ref(a).v[2] = f.s2;
+    I64vec4Ref(a).v[3] = f.s3;
+    I64vec4Ref(a).v[4] = f.s4;
 }
 void lgh_acc_add(inout LghFixed a, LghFixed b) { lgh_fixed_add(a, b); }
 void lgh_acc_contrib(inout LghFixed a, LghSums c) { lgh_fixed_add(a, lgh_quantize(c, hdr.flux_exp, hdr.weight_exp)); }
@@ -39,17 +38,17 @@ LghSums lgh_load_at(uint64_t a) {
     LghSums s;
     s.s0 = Vec4Ref(a).v[0];
     s.s1 = Vec4Ref(a).v[1];
-    s.s2 = vec4(Vec3Ref(a + 32UL).v[0], 0.0f);
-    s.s3 = vec4(Vec3Ref(a + 48UL).v[0], 0.0f);
-    s.s4 = vec4(Vec3Ref(a + 64UL).v[0], 0.0f);
+    s.s2 = Vec4Ref(a).v[2];
+    s.s3 = Vec4Ref(a).v[3];
+    s.s4 = Vec4Ref(a).v[4];
     return s;
 }
 void lgh_store_at(uint64_t a, LghSums s) {
     Vec4Ref(a).v[0] = s.s0;
     Vec4Ref(a).v[1] = s.s1;
-    Vec3Ref(a + 32UL).v[0] = s.s2.xyz;
-    Vec3Ref(a + 48UL).v[0] = s.s3.xyz;
-    Vec3Ref(a + 64UL).v[0] = s.s4.xyz;
+    Vec4Ref(a).v[2] = s.s2;
+    Vec4Ref(a).v[3] = s.s3;
+    Vec4Ref(a).v[4] = s.s4;
 }
 void lgh_acc_add(inout LghSums a, LghSums b) { lgh_sums_add(a, b); }
 void lgh_acc_contrib(inout LghSums a, LghSums c) { lgh_sums_add(a, c); }

@@ -34,8 +34,6 @@ void add(uint vi, LghFixed c) {
     for (uint k = 0u; k < 4u; ++k) {
         atomicAdd(s.v[b + k], c.s0[k]);
         atomicAdd(s.v[b + 4u + k], c.s1[k]);
-    }
-    for (uint k = 0u; k < 3u; ++k) {
         atomicAdd(s.v[b + 8u + k], c.s2[k]);
         atomicAdd(s.v[b + 12u + k], c.s3[k]);
         atomicAdd(s.v[b + 16u + k], c.s4[k]);

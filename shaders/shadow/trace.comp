@@ -71,8 +71,7 @@ void main() {
             if (slot == ~uint64_t(0)) continue;
             uint id = uint(slot & 0xffffffffUL);
             GridLight g = lights[id];
-            ShadowCandidate c = shadow_candidate(p, sh, pixel, m, id, g.level, g.centre, g.normal,
-                                                 g.intensity * scale, g.spread, x, n, albedo);
+            ShadowCandidate c = shadow_candidate(p, sh, pixel, m, id, g, g.intensity * scale, x, n, albedo);
             float wsum = weight_sum(px, m);
             vec3 u = shadow_unshadowed_estimate(c, wsum);
             if (u.x + u.y + u.z <= 0.0) continue;

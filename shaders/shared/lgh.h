@@ -10,8 +10,10 @@
 //
 // Raw sums. Each stored vertex v of level l keeps, over the VPLs j with trilinear weight w_j = w_v(p_j) > 0,
 // with l_j = luminance(flux_j) and d_j = (p_j - v) / h_l (vertex-relative, in grid units, |d| < 1):
-//   s0 = (sum w flux, sum w)          s1 = (sum w l d, sum w l)       s2 = (sum w l d*d, 0)   (per axis)
-//   s3 = (sum w l n, 0)               s4 = (sum w d, 0)
+//   s0 = (sum w flux, sum w)          s1 = (sum w l d, sum w l)       s2 = (sum w l d*d, sum w l |n_x|)
+//   s3 = (sum w l n, sum w l |n_y|)   s4 = (sum w d, sum w l |n_z|)   (vectors per axis)
+// The .w of s2..s4, the normals' absolute components, are what lgh_emission_cosine needs beside the mean normal;
+// they ride in otherwise unused components, so a vertex stays 5 x vec4.
 // They are raw (never normalised), so a dynamic update can subtract and add contributions. Upper levels follow
 // from level 1 exactly: the level-(l+1) hat function is the level-l trilinear interpolation of itself, so a
 // coarse vertex V gathers its 27 fine neighbours u = 2V + k (k in {-1,0,1}^3) with weight 2^-(nonzero k) and
@@ -38,6 +40,8 @@ struct GridLight {
     uint vertex;      // storage index of its vertex (raw sums, keys)
     vec3 spread;      // per-axis standard deviation sigma of the VPL positions (luminance-weighted), >= 0
     float spacing;    // h_l of its level
+    vec3 normal_abs;  // sum w l |n| / sum w l per axis, >= |normal| per axis, summing to [1, sqrt 3]
+    uint pad0;
 };
 
 // Per level: where its vertices live in the storage and its lights in the instance buffer.
@@ -255,9 +259,9 @@ GRID_FN uvec3 lgh_unpack_vertex(uint k) { return uvec3(k & 1023u, (k >> 10u) & 1
 struct LghSums {
     vec4 s0;   // (sum w flux, sum w)
     vec4 s1;   // (sum w l d, sum w l)
-    vec4 s2;   // (sum w l d^2, 0)
-    vec4 s3;   // (sum w l n, 0)
-    vec4 s4;   // (sum w d, 0)
+    vec4 s2;   // (sum w l d^2, sum w l |n_x|)
+    vec4 s3;   // (sum w l n, sum w l |n_y|)
+    vec4 s4;   // (sum w d, sum w l |n_z|)
 };
 
 GRID_FN LghSums lgh_sums_zero() {
@@ -299,11 +303,12 @@ GRID_FN LghSums lgh_contribution(vec3 f, uvec3 o, vec3 flux, float lum, vec3 n) 
     GRID_PRECISE vec3 wf = flux * w;
     GRID_PRECISE vec3 wln = n * wl;
     GRID_PRECISE vec3 wd = d * w;
+    GRID_PRECISE vec3 wla = abs(n) * wl;
     c.s0 = vec4(wf.x, wf.y, wf.z, w);
     c.s1 = vec4(wld.x, wld.y, wld.z, wl);
-    c.s2 = vec4(wld2.x, wld2.y, wld2.z, 0.0f);
-    c.s3 = vec4(wln.x, wln.y, wln.z, 0.0f);
-    c.s4 = vec4(wd.x, wd.y, wd.z, 0.0f);
+    c.s2 = vec4(wld2.x, wld2.y, wld2.z, wla.x);
+    c.s3 = vec4(wln.x, wln.y, wln.z, wla.y);
+    c.s4 = vec4(wd.x, wd.y, wd.z, wla.z);
     return c;
 }
 
@@ -332,9 +337,9 @@ GRID_FN LghSums lgh_restrict(LghSums f, ivec3 k) {
     LghSums r;
     r.s0 = f.s0 * c;
     r.s1 = vec4(q1.x, q1.y, q1.z, sl * c);
-    r.s2 = vec4(q2.x, q2.y, q2.z, 0.0f);
+    r.s2 = vec4(q2.x, q2.y, q2.z, f.s2.w * c);
     r.s3 = f.s3 * c;
-    r.s4 = vec4(q4.x, q4.y, q4.z, 0.0f);
+    r.s4 = vec4(q4.x, q4.y, q4.z, f.s4.w * c);
     return r;
 }
 
@@ -351,11 +356,13 @@ GRID_FN GridLight lgh_make_light(LghSums s, uint level, uvec3 v, float h, vec3 o
     vec3 m = vec3(0.0f);
     vec3 var = vec3(0.0f);
     vec3 nrm = vec3(0.0f);
+    vec3 nabs = vec3(0.0f);
     if (sl > 0.0f) {
         float inv = 1.0f / sl;
         m = vec3(s.s1.x, s.s1.y, s.s1.z) * inv;
         var = vec3(s.s2.x, s.s2.y, s.s2.z) * inv - m * m;
         nrm = vec3(s.s3.x, s.s3.y, s.s3.z) * inv;
+        nabs = clamp(vec3(s.s2.w, s.s3.w, s.s4.w) * inv, vec3(0.0f), vec3(1.0f));
     } else if (w > 0.0f) {
         m = vec3(s.s4.x, s.s4.y, s.s4.z) * (1.0f / w);
     }
@@ -372,6 +379,8 @@ GRID_FN GridLight lgh_make_light(LghSums s, uint level, uvec3 v, float h, vec3 o
     g.vertex = vertex;
     g.spread = sqrt(var) * h;
     g.spacing = h;
+    g.normal_abs = max(nabs, abs(nrm));
+    g.pad0 = 0u;
     return g;
 }
 

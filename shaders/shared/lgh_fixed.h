@@ -35,9 +35,9 @@ GRID_FN LghFixed lgh_quantize(LghSums c, int fe, int we) {
     LghFixed f;
     f.s0 = i64vec4(lgh_q(c.s0.x, fe), lgh_q(c.s0.y, fe), lgh_q(c.s0.z, fe), lgh_q(c.s0.w, we));
     f.s1 = i64vec4(lgh_q(c.s1.x, fe), lgh_q(c.s1.y, fe), lgh_q(c.s1.z, fe), lgh_q(c.s1.w, fe));
-    f.s2 = i64vec4(lgh_q(c.s2.x, fe), lgh_q(c.s2.y, fe), lgh_q(c.s2.z, fe), int64_t(0));
-    f.s3 = i64vec4(lgh_q(c.s3.x, fe), lgh_q(c.s3.y, fe), lgh_q(c.s3.z, fe), int64_t(0));
-    f.s4 = i64vec4(lgh_q(c.s4.x, we), lgh_q(c.s4.y, we), lgh_q(c.s4.z, we), int64_t(0));
+    f.s2 = i64vec4(lgh_q(c.s2.x, fe), lgh_q(c.s2.y, fe), lgh_q(c.s2.z, fe), lgh_q(c.s2.w, fe));
+    f.s3 = i64vec4(lgh_q(c.s3.x, fe), lgh_q(c.s3.y, fe), lgh_q(c.s3.z, fe), lgh_q(c.s3.w, fe));
+    f.s4 = i64vec4(lgh_q(c.s4.x, we), lgh_q(c.s4.y, we), lgh_q(c.s4.z, we), lgh_q(c.s4.w, fe));
     return f;
 }
 
@@ -45,9 +45,9 @@ GRID_FN LghSums lgh_dequantize(LghFixed f, int fe, int we) {
     LghSums s;
     s.s0 = vec4(lgh_dq(f.s0.x, fe), lgh_dq(f.s0.y, fe), lgh_dq(f.s0.z, fe), lgh_dq(f.s0.w, we));
     s.s1 = vec4(lgh_dq(f.s1.x, fe), lgh_dq(f.s1.y, fe), lgh_dq(f.s1.z, fe), lgh_dq(f.s1.w, fe));
-    s.s2 = vec4(lgh_dq(f.s2.x, fe), lgh_dq(f.s2.y, fe), lgh_dq(f.s2.z, fe), 0.0f);
-    s.s3 = vec4(lgh_dq(f.s3.x, fe), lgh_dq(f.s3.y, fe), lgh_dq(f.s3.z, fe), 0.0f);
-    s.s4 = vec4(lgh_dq(f.s4.x, we), lgh_dq(f.s4.y, we), lgh_dq(f.s4.z, we), 0.0f);
+    s.s2 = vec4(lgh_dq(f.s2.x, fe), lgh_dq(f.s2.y, fe), lgh_dq(f.s2.z, fe), lgh_dq(f.s2.w, fe));
+    s.s3 = vec4(lgh_dq(f.s3.x, fe), lgh_dq(f.s3.y, fe), lgh_dq(f.s3.z, fe), lgh_dq(f.s3.w, fe));
+    s.s4 = vec4(lgh_dq(f.s4.x, we), lgh_dq(f.s4.y, we), lgh_dq(f.s4.z, we), lgh_dq(f.s4.w, fe));
     return s;
 }
 
@@ -87,10 +87,10 @@ GRID_FN LghFixed lgh_fixed_restrict(LghFixed f, ivec3 k) {
                    lgh_shr(f.s1.z + kz * sl, nz + 1), lgh_shr(sl, nz));
     r.s2 = i64vec4(lgh_shr(f.s2.x + int64_t(2) * kx * f.s1.x + kx * kx * sl, nz + 2),
                    lgh_shr(f.s2.y + int64_t(2) * ky * f.s1.y + ky * ky * sl, nz + 2),
-                   lgh_shr(f.s2.z + int64_t(2) * kz * f.s1.z + kz * kz * sl, nz + 2), int64_t(0));
-    r.s3 = i64vec4(lgh_shr(f.s3.x, nz), lgh_shr(f.s3.y, nz), lgh_shr(f.s3.z, nz), int64_t(0));
+                   lgh_shr(f.s2.z + int64_t(2) * kz * f.s1.z + kz * kz * sl, nz + 2), lgh_shr(f.s2.w, nz));
+    r.s3 = i64vec4(lgh_shr(f.s3.x, nz), lgh_shr(f.s3.y, nz), lgh_shr(f.s3.z, nz), lgh_shr(f.s3.w, nz));
     r.s4 = i64vec4(lgh_shr(f.s4.x + kx * sw, nz + 1), lgh_shr(f.s4.y + ky * sw, nz + 1),
-                   lgh_shr(f.s4.z + kz * sw, nz + 1), int64_t(0));
+                   lgh_shr(f.s4.z + kz * sw, nz + 1), lgh_shr(f.s4.w, nz));
     return r;
 }
 

@@ -39,11 +39,12 @@ GRID_FN float raised_cosine(float u, float accept) {
 
 GRID_FN uint shadow_frame_seed(uint seed, uint frame) { return hash2(seed, frame); }
 
-// Candidate of sub-sample m of `pixel` for light `light` (its level, centre, normal, intensity and spread σ) at
-// the receiver x (normal n, albedo).
+// Candidate of sub-sample m of `pixel` for grid light g (id `light`; its intensity scaled by the caller, e.g.
+// interleaving's n²) at the receiver x (normal n, albedo).
 GRID_FN ShadowCandidate shadow_candidate(SplatParams sp, ShadowParams shp, uint pixel, uint m, uint light,
-                                         uint level, vec3 centre, vec3 normal, vec3 intensity, vec3 spread, vec3 x,
-                                         vec3 n, vec3 albedo) {
+                                         GridLight g, vec3 intensity, vec3 x, vec3 n, vec3 albedo) {
+    uint level = g.level;
+    vec3 centre = g.centre;
     ShadowCandidate c;
     c.position = centre;
     c.weight = 0.0f;
@@ -61,8 +62,8 @@ GRID_FN ShadowCandidate shadow_candidate(SplatParams sp, ShadowParams shp, uint 
     float a2 = rng_next(rng);
     float e = rng_next(rng);
     vec3 t = vec3(raised_cosine(u0, a0), raised_cosine(u1, a1), raised_cosine(u2, a2));
-    c.position = centre + t * spread * (shp.jitter * k_pi);
-    c.radiance = lgh_light_radiance(sp.profile, c.position, normal, intensity, x, n, albedo, sp.eps2) * b;
+    c.position = centre + t * g.spread * (shp.jitter * k_pi);
+    c.radiance = lgh_light_radiance(sp.profile, c.position, g.normal, g.normal_abs, intensity, x, n, albedo, sp.eps2) * b;
     c.weight = luminance(c.radiance);
     c.race = exponential_from_unit(e);
     return c;

@@ -46,31 +46,52 @@ GRID_FN float lgh_splat_blend(SplatParams p, uint level, vec3 centre, vec3 x) {
     return lgh_blend(length(x - centre), level, p.min_level, p.top_level, r);
 }
 
-// The normal a grid light emits with. Its averaged normal n̄ (length |n̄| <= 1, the coherence of the normals it
-// stands for) as a clamped-cosine lobe under-estimates the sum of its VPLs' clamped cosines wherever they disagree
-// (Σ max(0, x_j) >= max(0, Σ x_j)), while the renormalised n̄ over-estimates it off the lobe's axis; the lobe of
-// length sqrt(|n̄|), their geometric mean, is what we emit with. Measured on cornell (10K VPLs, 64², relmse of the
-// unshadowed LGH against the brute-force sum): alpha 1 0.10 -> 0.049, alpha 2 0.031 -> 0.011, alpha 4 0.0074 ->
-// 0.0036 (the renormalised lobe: 0.074, 0.022, 0.0060, with 5 % too much energy at alpha 4).
-GRID_FN vec3 lgh_emission_normal(vec3 averaged) {
-    float len = length(averaged);
-    return len > 0.0f ? averaged * (1.0f / sqrt(len)) : averaged;
+// The clamped cosine a grid light emits with toward the unit direction u (from the light to the receiver): an
+// estimate of the mean over its VPLs of max(0, n_j·u) from their mean normal n̄ = `normal` and the mean of their
+// absolute components A = `normal_abs` (both luminance-weighted). The mean lies between two bounds:
+//   lower  max(0, n̄·u)                      (Jensen: the clamped cosine is convex; exact when the normals agree)
+//   upper  ½ (n̄·u + A·|u|) = Σ_a mean(max(0, n_a)) max(0, u_a) + mean(max(0, -n_a)) max(0, -u_a)
+//          (max(0, n·u) <= Σ_a max(0, n_a u_a); exact when every normal is along an axis)
+// Their integrals over the sphere are π|n̄| and π ΣA, the mean's is π, so the blend lower + s (upper - lower) with
+// s = (1 - |n̄|) / (ΣA - |n̄|) keeps the light's energy and is exact for equal normals of any orientation (raw VPLs
+// included: s = 0), for axis-aligned surfaces meeting in a cell (floor-wall corners, ΣA = 1: s = 1) and for the
+// two sides of a thin wall; it never emits where the upper bound is 0 (behind every one of its surfaces).
+// Measured on cornell (100K VPLs, 256², unshadowed LGH against the brute-force sum, relmse): alpha 1 0.049 ->
+// 0.019, alpha 2 0.0102 -> 0.0040, against the lobe about n̄ / sqrt(|n̄|) used before, which lost much of the light
+// of cells where surfaces meet at an angle and nearly all of a thin wall's (its two sides' normals cancel).
+GRID_FN float lgh_emission_cosine(vec3 normal, vec3 normal_abs, vec3 u) {
+    float nu = dot(normal, u);
+    float lower = max(nu, 0.0f);
+    float upper = max(0.5f * (nu + dot(normal_abs, abs(u))), lower);
+    float len = length(normal);
+    float spread = normal_abs.x + normal_abs.y + normal_abs.z - len;
+    float s = spread > 1e-6f ? clamp((1.0f - len) / spread, 0.0f, 1.0f) : 0.0f;
+    return lower + s * (upper - lower);
 }
 
 // The unshadowed radiance at x (normal n, albedo) of a light at `centre` of the given profile: a cosine emitter
-// with the (averaged) normal, or an isotropic one (the normal is ignored). `intensity` is the flux it stands for.
-GRID_FN vec3 lgh_light_radiance(uint profile, vec3 centre, vec3 normal, vec3 intensity, vec3 x, vec3 n, vec3 albedo,
-                                float eps2) {
+// (lgh_emission_cosine of its mean normal and mean absolute normal; a raw VPL passes n and |n|), or an
+// isotropic one (the normals are ignored). `intensity` is the flux it stands for. The G-term is bounded as in
+// vpl_radiance (ε²).
+GRID_FN vec3 lgh_light_radiance(uint profile, vec3 centre, vec3 normal, vec3 normal_abs, vec3 intensity, vec3 x,
+                                vec3 n, vec3 albedo, float eps2) {
     if (profile == k_lgh_profile_isotropic) return isotropic_radiance(centre, intensity, x, n, albedo, eps2);
-    return vpl_radiance(centre, lgh_emission_normal(normal), intensity, x, n, albedo, eps2);
+    vec3 to_light = centre - x;
+    float d2 = dot(to_light, to_light);
+    float d = sqrt(d2);
+    if (d <= 0.0f) return vec3(0.0f);
+    vec3 w = to_light / d;
+    float cos_x = max(dot(n, w), 0.0f);
+    float cos_y = lgh_emission_cosine(normal, normal_abs, -w);
+    return intensity * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
 }
 
 // B_l(d) · the light's unshadowed radiance at x (normal n, albedo): 0 when B <= 0 or the light is behind x.
-GRID_FN vec3 lgh_splat_radiance(SplatParams p, uint level, vec3 centre, vec3 normal, vec3 intensity, vec3 x,
-                                vec3 n, vec3 albedo) {
+GRID_FN vec3 lgh_splat_radiance(SplatParams p, uint level, vec3 centre, vec3 normal, vec3 normal_abs, vec3 intensity,
+                                vec3 x, vec3 n, vec3 albedo) {
     float b = lgh_splat_blend(p, level, centre, x);
     if (!(b > 0.0f)) return vec3(0.0f);
-    return lgh_light_radiance(p.profile, centre, normal, intensity, x, n, albedo, p.eps2) * b;
+    return lgh_light_radiance(p.profile, centre, normal, normal_abs, intensity, x, n, albedo, p.eps2) * b;
 }
 
 // Extent of a light's support: 2 r_l, negative (unbounded) for the top level.

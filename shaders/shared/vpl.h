@@ -29,8 +29,7 @@ struct GpuEmitter {
 };
 
 // The unshadowed radiance at x (unit normal n, albedo) from a diffuse emitter at y with normal n_y and flux
-// phi, with the G-term bound eps2 = ε². n_y is unit for a VPL; a grid light's averaged normal may be shorter
-// (its length is the coherence of the normals it stands for) and scales its emission.
+// phi, with the G-term bound eps2 = ε² (grid lights emit with lgh_light_radiance, shared/lgh_splat.h).
 GRID_FN vec3 vpl_radiance(vec3 y, vec3 n_y, vec3 phi, vec3 x, vec3 n, vec3 albedo, float eps2) {
     vec3 to_vpl = y - x;
     float d2 = dot(to_vpl, to_vpl);

@@ -70,11 +70,11 @@ void main() {
         float scale = interleave_scale(pc.interleave);
         if (k_raw_vpls) {
             Vpl v = vpls[v_light];
-            c = lgh_splat_radiance(p, 0u, v.position, v.normal, v.flux * scale, pos.xyz, n, albedo);
+            c = lgh_splat_radiance(p, 0u, v.position, v.normal, abs(v.normal), v.flux * scale, pos.xyz, n, albedo);
         } else {
             GridLight g = lights[v_light];
             vec3 intensity = g.intensity * scale;
-            c = lgh_splat_radiance(p, g.level, g.centre, g.normal, intensity, pos.xyz, n, albedo);
+            c = lgh_splat_radiance(p, g.level, g.centre, g.normal, g.normal_abs, intensity, pos.xyz, n, albedo);
 #ifdef SPLAT_SELECT
             if (c.x + c.y + c.z > 0.0) {
                 ShadowParams sh = ShadowParams(pc.samples, pc.shadow_min_level, pc.jitter, pc.frame_seed);
@@ -82,8 +82,7 @@ void main() {
                 uint pixel = interleave_hash_pixel(il, uvec2(px));      // the screen pixel's index
                 uint slot_pixel = uint(px.y) * pc.tile_w * pc.interleave + uint(px.x);
                 for (uint m = 0u; m < pc.samples; ++m) {
-                    ShadowCandidate cand = shadow_candidate(p, sh, pixel, m, v_light, g.level, g.centre, g.normal,
-                                                            intensity, g.spread, pos.xyz, n, albedo);
+                    ShadowCandidate cand = shadow_candidate(p, sh, pixel, m, v_light, g, intensity, pos.xyz, n, albedo);
                     if (!(cand.weight > 0.0)) continue;
                     f[m] = cand.weight;
                     selected = true;

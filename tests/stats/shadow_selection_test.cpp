@@ -31,6 +31,7 @@ Candidates make_candidates() {
         g.level = 3;
         g.intensity = glm::vec3(1.0f + float(i * i), 2.0f, 0.5f + float(i));
         g.normal = glm::vec3(0.0f, -1.0f, 0.0f);
+        g.normal_abs = glm::vec3(0.0f, 1.0f, 0.0f);
         g.spread = glm::vec3(0.1f);
         g.weight = 1.0f;
         c.lights.push_back(g);
@@ -49,8 +50,8 @@ Race race(const Candidates& c, const shared::ShadowParams& shp, uint32_t pixel, 
     uint64_t best = ~uint64_t(0);
     for (uint32_t id = 0; id < c.lights.size(); ++id) {
         const shared::GridLight& g = c.lights[id];
-        const shared::ShadowCandidate cand = shared::shadow_candidate(c.sp, shp, pixel, m, id, g.level, g.centre,
-                                                                      g.normal, g.intensity, g.spread, c.x, c.n, c.albedo);
+        const shared::ShadowCandidate cand =
+            shared::shadow_candidate(c.sp, shp, pixel, m, id, g, g.intensity, c.x, c.n, c.albedo);
         if (!(cand.weight > 0.0f)) continue;
         r.sum += cand.weight;
         const uint64_t key = (uint64_t(shared::shadow_key_bits(cand)) << 32) | id;
@@ -77,8 +78,7 @@ TEST(ShadowSelection, WinnersAreDrawnInProportionToTheirWeights) {
         if (s == 0) {
             for (uint32_t id = 0; id < c.lights.size(); ++id) {
                 const shared::GridLight& g = c.lights[id];
-                weight[id] = shared::shadow_candidate(c.sp, shp, 0, 0, id, g.level, g.centre, g.normal, g.intensity,
-                                                      g.spread, c.x, c.n, c.albedo).weight;
+                weight[id] = shared::shadow_candidate(c.sp, shp, 0, 0, id, g, g.intensity, c.x, c.n, c.albedo).weight;
                 total += weight[id];
             }
         }
@@ -108,8 +108,7 @@ TEST(ShadowSelection, UnshadowedEstimateIsUnbiased) {
         double f = 0;
         for (uint32_t id = 0; id < c.lights.size(); ++id) {
             const shared::GridLight& g = c.lights[id];
-            f += shared::shadow_candidate(c.sp, shp, 777u, m, id, g.level, g.centre, g.normal, g.intensity, g.spread,
-                                          c.x, c.n, c.albedo).radiance.y;
+            f += shared::shadow_candidate(c.sp, shp, 777u, m, id, g, g.intensity, c.x, c.n, c.albedo).radiance.y;
         }
         sum_f += f;
     }
@@ -124,13 +123,11 @@ TEST(ShadowSelection, LevelsBelowTheMinimumAndLightsOutOfReachTakeNoPart) {
     Candidates c = make_candidates();
     shared::ShadowParams shp{1, 4, 0.5f, 9};
     for (const shared::GridLight& g : c.lights)
-        EXPECT_EQ(shared::shadow_candidate(c.sp, shp, 1, 0, 0, g.level, g.centre, g.normal, g.intensity, g.spread, c.x,
-                                           c.n, c.albedo).weight, 0.0f);
+        EXPECT_EQ(shared::shadow_candidate(c.sp, shp, 1, 0, 0, g, g.intensity, c.x, c.n, c.albedo).weight, 0.0f);
     shp.min_level = 1;
     shared::GridLight far = c.lights[0];
     far.level = 1;   // support 2 r_1 = 0.5 < its distance
-    EXPECT_EQ(shared::shadow_candidate(c.sp, shp, 1, 0, 0, far.level, far.centre, far.normal, far.intensity,
-                                       far.spread, c.x, c.n, c.albedo).weight, 0.0f);
+    EXPECT_EQ(shared::shadow_candidate(c.sp, shp, 1, 0, 0, far, far.intensity, c.x, c.n, c.albedo).weight, 0.0f);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 gridlight_add_test(lgh_tests
-  SOURCES lgh_math_test.cpp lgh_mirror_test.cpp lgh_update_test.cpp lgh_check.cpp
+  SOURCES lgh_math_test.cpp lgh_emission_test.cpp lgh_mirror_test.cpp lgh_update_test.cpp lgh_check.cpp
   LIBS gridlight::gpu_test_support
   LABELS "unit")
 gridlight_add_test(lgh_gpu_tests

@@ -146,7 +146,7 @@ std::string compare_sums(const shared::LghSums& a, const shared::LghSums& b, dou
     const double sw = std::abs(b.s0.w) + g_quanta.weight / std::max(rel, 1e-12);
     const double sl = std::abs(b.s1.w) + g_quanta.flux / std::max(rel, 1e-12);
     const glm::vec4 va[5] = {a.s0, a.s1, a.s2, a.s3, a.s4}, vb[5] = {b.s0, b.s1, b.s2, b.s3, b.s4};
-    const double scale[5][4] = {{si, si, si, sw}, {sl, sl, sl, sl}, {sl, sl, sl, 1}, {sl, sl, sl, 1}, {sw, sw, sw, 1}};
+    const double scale[5][4] = {{si, si, si, sw}, {sl, sl, sl, sl}, {sl, sl, sl, sl}, {sl, sl, sl, sl}, {sw, sw, sw, sl}};
     for (int r = 0; r < 5; ++r)
         for (int c = 0; c < 4; ++c)
             if (!close(va[r][c], vb[r][c], scale[r][c], rel)) {

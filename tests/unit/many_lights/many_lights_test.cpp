@@ -42,7 +42,7 @@ TEST(ManyLightsMath, IsotropicProfileIsThePointLightOfTheDirectPass) {
         const shared::LightSample s = shared::sample_light(l, x, n, albedo, glm::vec2(0.5f), 1.0f);
         shared::SplatParams p{};
         p.profile = shared::k_lgh_profile_isotropic;
-        const glm::vec3 c = shared::lgh_light_radiance(p.profile, l.position, glm::vec3(0.0f),
+        const glm::vec3 c = shared::lgh_light_radiance(p.profile, l.position, glm::vec3(0.0f), glm::vec3(0.0f),
                                                        shared::isotropic_flux(l.color), x, n, albedo, 0.0f);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], s.contribution[k], 1e-5f * s.contribution[k] + 1e-12f);
     }
