@@ -76,14 +76,11 @@ GRID_FN float lgh_emission_cosine(vec3 normal, vec3 normal_abs, vec3 u) {
 GRID_FN vec3 lgh_light_radiance(uint profile, vec3 centre, vec3 normal, vec3 normal_abs, vec3 intensity, vec3 x,
                                 vec3 n, vec3 albedo, float eps2) {
     if (profile == k_lgh_profile_isotropic) return isotropic_radiance(centre, intensity, x, n, albedo, eps2);
-    vec3 to_light = centre - x;
-    float d2 = dot(to_light, to_light);
-    float d = sqrt(d2);
-    if (d <= 0.0f) return vec3(0.0f);
-    vec3 w = to_light / d;
-    float cos_x = max(dot(n, w), 0.0f);
-    float cos_y = lgh_emission_cosine(normal, normal_abs, -w);
-    return intensity * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
+    vec4 e = emitter_direction(centre, x);
+    if (e.w <= 0.0f) return vec3(0.0f);
+    vec3 w = vec3(e.x, e.y, e.z);
+    return emitter_radiance(intensity, albedo, max(dot(n, w), 0.0f), lgh_emission_cosine(normal, normal_abs, -w), e.w,
+                            eps2);
 }
 
 // B_l(d) · the light's unshadowed radiance at x (normal n, albedo): 0 when B <= 0 or the light is behind x.

@@ -28,17 +28,28 @@ struct GpuEmitter {
     uint pad0, pad1;
 };
 
+// The unit direction w from x toward an emitter at y, and d² = |y − x|² (0 when y = x: the emitter adds nothing).
+GRID_FN vec4 emitter_direction(vec3 y, vec3 x) {
+    vec3 to_emitter = y - x;
+    float d2 = dot(to_emitter, to_emitter);
+    float d = sqrt(d2);
+    if (d <= 0.0f) return vec4(0.0f);
+    vec3 w = to_emitter / d;
+    return vec4(w.x, w.y, w.z, d2);
+}
+
+// Φ·(ρ_x/π)·cosθ_x·cosθ_y/(π·(d² + ε²)): the radiance leaving a diffuse x lit by a diffuse emitter of flux Φ.
+GRID_FN vec3 emitter_radiance(vec3 phi, vec3 albedo, float cos_x, float cos_y, float d2, float eps2) {
+    return phi * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
+}
+
 // The unshadowed radiance at x (unit normal n, albedo) from a diffuse emitter at y with normal n_y and flux
 // phi, with the G-term bound eps2 = ε² (grid lights emit with lgh_light_radiance, shared/lgh_splat.h).
 GRID_FN vec3 vpl_radiance(vec3 y, vec3 n_y, vec3 phi, vec3 x, vec3 n, vec3 albedo, float eps2) {
-    vec3 to_vpl = y - x;
-    float d2 = dot(to_vpl, to_vpl);
-    float d = sqrt(d2);
-    if (d <= 0.0f) return vec3(0.0f);
-    vec3 w = to_vpl / d;
-    float cos_x = max(dot(n, w), 0.0f);
-    float cos_y = max(-dot(n_y, w), 0.0f);
-    return phi * albedo * (k_inv_pi * k_inv_pi * cos_x * cos_y / (d2 + eps2));
+    vec4 e = emitter_direction(y, x);
+    if (e.w <= 0.0f) return vec3(0.0f);
+    vec3 w = vec3(e.x, e.y, e.z);
+    return emitter_radiance(phi, albedo, max(dot(n, w), 0.0f), max(-dot(n_y, w), 0.0f), e.w, eps2);
 }
 
 // The fraction of the unbounded G-term that the bound removes: 1 − (G with d² + ε²)/(G with d²) = ε²/(d² + ε²),
