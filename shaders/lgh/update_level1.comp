@@ -28,15 +28,21 @@ layout(push_constant, scalar) uniform Push {
     uint paired;          // n_added == n_removed and added[j] replaces removed[j]
 } pc;
 
+// One sum += x; adding 0 is left out (axis-aligned normals make most of s3's and of the |n| sums' components 0,
+// and a paired difference is 0 wherever old and new agree).
+void add1(Int64Ref s, uint i, int64_t x) {
+    if (x != int64_t(0)) atomicAdd(s.v[i], x);
+}
+
 void add(uint vi, LghFixed c) {
     Int64Ref s = Int64Ref(pc.sums);
     uint b = 20u * vi;
     for (uint k = 0u; k < 4u; ++k) {
-        atomicAdd(s.v[b + k], c.s0[k]);
-        atomicAdd(s.v[b + 4u + k], c.s1[k]);
-        atomicAdd(s.v[b + 8u + k], c.s2[k]);
-        atomicAdd(s.v[b + 12u + k], c.s3[k]);
-        atomicAdd(s.v[b + 16u + k], c.s4[k]);
+        add1(s, b + k, c.s0[k]);
+        add1(s, b + 4u + k, c.s1[k]);
+        add1(s, b + 8u + k, c.s2[k]);
+        add1(s, b + 12u + k, c.s3[k]);
+        add1(s, b + 16u + k, c.s4[k]);
     }
 }
 
