@@ -248,10 +248,7 @@ struct GpuRenderer::Impl {
         passes::PassEnv env{ctx, pipelines, snap, scene, &bvh, geometry.scene().width(), {}};
         env.h = passes::import_scene(g, scene, &bvh);
         Frame f;
-        graph::ImportedBuffer cb;
-        cb.buffer = counters.handle();
-        cb.size = counters.size();
-        f.counters = g.import_buffer("counters", cb);
+        f.counters = passes::import_buffer(g, "counters", counters);
 
         GL_TRY_ASSIGN(passes::GBuffer gb, passes::add_gbuffer(g, env));
         f.images["gbuffer.ids"] = gb.ids;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "render/passes/pass_env.h"
 #include "render/vk/context.h"
 
 namespace render::lgh {
@@ -38,15 +39,9 @@ rt::Result<LghRun> LghRunner::build(const vk::Buffer& vpls, const vk::Buffer& co
 }
 
 LghInput import_vpl_input(graph::FrameGraph& g, const vk::Buffer& vpls, const vk::Buffer& count, uint32_t capacity) {
-    graph::ImportedBuffer iv;
-    iv.buffer = vpls.handle();
-    iv.size = vpls.size();
-    graph::ImportedBuffer ic;
-    ic.buffer = count.handle();
-    ic.size = count.size();
     LghInput in;
-    in.vpls = g.import_buffer("vpls", iv);
-    in.count = g.import_buffer("vpls.count", ic);
+    in.vpls = passes::import_buffer(g, "vpls", vpls);
+    in.count = passes::import_buffer(g, "vpls.count", count);
     in.capacity = capacity;
     return in;
 }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <utility>
 
+#include "render/passes/pass_env.h"
 #include "render/vk/context.h"
 
 namespace render::lgh {
@@ -89,11 +90,7 @@ uint64_t LghStorage::bytes() const {
 LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
     const vk::Buffer* bufs[6] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_};
     for (int i = 0; i < 6; ++i) {
-        graph::ImportedBuffer ib;
-        ib.buffer = bufs[i]->handle();
-        ib.size = bufs[i]->size();
-        ib.state = states_[i];
-        handles_[i] = graph.import_buffer(prefix_ + k_names[i], ib);
+        handles_[i] = passes::import_buffer(graph, prefix_ + k_names[i], *bufs[i], states_[i]);
     }
     LghHandles h;
     h.header = handles_[0];

@@ -4,6 +4,7 @@
 
 #include "render/lgh/gpu_steps.h"
 #include "render/lgh/runner.h"
+#include "render/passes/pass_env.h"
 #include "render/vk/context.h"
 #include "shared/vpl.h"
 
@@ -145,11 +146,7 @@ LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph, bo
     BufferHandle* out[3] = {&handles_.counts, &handles_.status, &handles_.spare};
     handles_ = {};
     for (int i = 0; i < (with_spare ? 3 : 2); ++i) {
-        graph::ImportedBuffer ib;
-        ib.buffer = bufs[i]->handle();
-        ib.size = bufs[i]->size();
-        ib.state = *states[i];
-        *out[i] = graph.import_buffer(names[i], ib);
+        *out[i] = passes::import_buffer(graph, names[i], *bufs[i], *states[i]);
     }
     return handles_;
 }
@@ -462,15 +459,10 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
     } else {
         graph::FrameGraph g(1, 1);
         LghUpdateInput in;
-        graph::ImportedBuffer ir;
-        ir.buffer = removed.handle();
-        ir.size = removed.size();
-        graph::ImportedBuffer ia;
-        ia.buffer = added.handle();
-        ia.size = added.size();
-        in.removed = {g.import_buffer("lgh.update.removed", ir), 0, n_removed};
-        in.added = added.handle() == removed.handle() ? LghChange{in.removed.vpls, 0, n_added}
-                                                      : LghChange{g.import_buffer("lgh.update.added", ia), 0, n_added};
+        in.removed = {passes::import_buffer(g, "lgh.update.removed", removed), 0, n_removed};
+        in.added = added.handle() == removed.handle()
+                       ? LghChange{in.removed.vpls, 0, n_added}
+                       : LghChange{passes::import_buffer(g, "lgh.update.added", added), 0, n_added};
         in.vpl_count = vpl_count;
         in.paired = paired;
         GL_TRY_ASSIGN(const LghHandles h, add_lgh_update(g, LghEnv{ctx_, pipelines_}, in, storage_, state_, params_));

@@ -96,16 +96,8 @@ rt::Result<ManyLightFrame> add_many_lights(graph::FrameGraph& g, PassEnv& env, c
     f.members = static_cast<uint32_t>(members.members.size());
     GL_TRY_ASSIGN(const bool uploaded, upload_members(env.ctx, storage, lgh::many_light_vpls(env.snap, members)));
 
-    graph::ImportedBuffer vb;
-    vb.buffer = storage.vpls.handle();
-    vb.size = storage.vpls.size();
-    vb.state = storage.vpl_state;
-    graph::ImportedBuffer cb;
-    cb.buffer = storage.count.handle();
-    cb.size = storage.count.size();
-    cb.state = storage.count_state;
-    f.vpls.vpls = g.import_buffer("many.vpls", vb);
-    f.vpls.count = g.import_buffer("many.vpls.count", cb);
+    f.vpls.vpls = import_buffer(g, "many.vpls", storage.vpls, storage.vpl_state);
+    f.vpls.count = import_buffer(g, "many.vpls.count", storage.count, storage.count_state);
     f.vpls.generated = uploaded;
     f.vpls.capacity = storage.capacity;
 

@@ -11,6 +11,9 @@ class GpuScene;
 namespace render::bvh {
 class GpuScene;
 }
+namespace render::vk {
+class Buffer;
+}
 
 namespace render::passes {
 
@@ -33,6 +36,10 @@ struct PassEnv {
     uint32_t bvh_width = 4;
     SceneHandles h;
 };
+
+// Imports the whole of buffer `b` into `g` as `name`, in `state` (the state its last frame left it in, if tracked).
+BufferHandle import_buffer(graph::FrameGraph& g, const std::string& name, const vk::Buffer& b,
+                           graph::ResourceState state = {});
 
 // Imports the scene's buffers into `g`.
 SceneHandles import_scene(graph::FrameGraph& g, const GpuScene& scene, const bvh::GpuScene* bvh);

@@ -127,16 +127,8 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
     VplHandles out;
     out.capacity = storage.capacity();
     out.generated = regenerate;
-    graph::ImportedBuffer iv;
-    iv.buffer = storage.vpls().handle();
-    iv.size = storage.vpls().size();
-    iv.state = storage.vpl_state;
-    graph::ImportedBuffer ic;
-    ic.buffer = storage.count().handle();
-    ic.size = storage.count().size();
-    ic.state = storage.count_state;
-    out.vpls = g.import_buffer("vpls", iv);
-    out.count = g.import_buffer("vpls.count", ic);
+    out.vpls = import_buffer(g, "vpls", storage.vpls(), storage.vpl_state);
+    out.count = import_buffer(g, "vpls.count", storage.count(), storage.count_state);
     if (!regenerate) return out;
 
     GL_TRY_ASSIGN(const vk::Pipeline* gen, env.pipelines.compute("vpl/generate.comp"));
@@ -144,10 +136,7 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
     GL_TRY_ASSIGN(const vk::Pipeline* blocks, env.pipelines.compute("util/scan_blocks.comp"));
     GL_TRY_ASSIGN(const vk::Pipeline* compact, env.pipelines.compute("vpl/compact.comp"));
     GL_TRY(storage.set_emitters(env.ctx, plan.emitters));
-    graph::ImportedBuffer ie;
-    ie.buffer = storage.emitters().handle();
-    ie.size = storage.emitters().size();
-    const BufferHandle emitters = g.import_buffer("vpl.emitters", ie);
+    const BufferHandle emitters = import_buffer(g, "vpl.emitters", storage.emitters());
 
     const uint32_t slots = std::max<uint32_t>(plan.slots, 1);
     const uint32_t block_count = (slots + 255) / 256;
@@ -168,16 +157,8 @@ rt::Result<VplHandles> add_vpls(graph::FrameGraph& g, PassEnv& env, const VplPla
     }
     BufferHandle slots_in, flags_in;
     if (storage.has_slots()) {
-        graph::ImportedBuffer is;
-        is.buffer = storage.slots().handle();
-        is.size = storage.slots().size();
-        is.state = storage.slots_state;
-        graph::ImportedBuffer ifl;
-        ifl.buffer = storage.flags().handle();
-        ifl.size = storage.flags().size();
-        ifl.state = storage.flags_state;
-        slots_in = g.import_buffer("vpl.slots", is);
-        flags_in = g.import_buffer("vpl.flags", ifl);
+        slots_in = import_buffer(g, "vpl.slots", storage.slots(), storage.slots_state);
+        flags_in = import_buffer(g, "vpl.flags", storage.flags(), storage.flags_state);
     }
     if (only) {
         out.partial = true;
