@@ -28,9 +28,13 @@ struct CellsPush {
 struct MovePush {
     uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
 };
+struct GroupPush {
+    uint64_t removed, added, heads, next, class_len, class_cells, dirty, args;
+    uint32_t n_removed, n_added, paired, capacity, max_groups_x;
+};
 struct Level1Push {
-    uint64_t removed, added, bits, ranks, sums, dirty;
-    uint32_t n_removed, n_added, paired;
+    uint64_t removed, added, bits, ranks, sums, heads, next, class_len, class_cells;
+    uint32_t n_removed, capacity, cls;
 };
 struct GatherDirtyPush {
     uint64_t bits, ranks, keys, sums, dirty;
@@ -39,7 +43,8 @@ struct GatherDirtyPush {
 
 struct UpdatePipelines {
     const vk::Pipeline* cells[4];
-    const vk::Pipeline *move, *level1, *gather;
+    const vk::Pipeline *group[2], *level1[2];
+    const vk::Pipeline *move, *gather;
 };
 
 rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
@@ -49,19 +54,28 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
         d.spec.set(0, m);
         GL_TRY_ASSIGN(p.cells[m], c.compute(rt::str("lgh/update_cells.comp:mode", m), d));
     }
+    for (uint32_t m = 0; m < 2; ++m) {
+        vk::ComputePipelineDesc g{"lgh/update_group.comp"};
+        g.spec.set(0, m);
+        GL_TRY_ASSIGN(p.group[m], c.compute(rt::str("lgh/update_group.comp:mode", m), g));
+        vk::ComputePipelineDesc l{"lgh/update_level1.comp"};
+        l.spec.set(0, m);
+        GL_TRY_ASSIGN(p.level1[m], c.compute(rt::str("lgh/update_level1.comp:mode", m), l));
+    }
     GL_TRY_ASSIGN(p.move, c.compute("lgh/update_move.comp"));
-    GL_TRY_ASSIGN(p.level1, c.compute("lgh/update_level1.comp"));
     GL_TRY_ASSIGN(p.gather, c.compute("lgh/update_gather.comp"));
     return p;
 }
 
 // The update's transient scratch: the old header, bitmap and ranks (copied before the cells change), the
-// dirty-cell bitmaps of levels 2..L, the compaction's flags and the scans' partials.
+// dirty-cell bitmaps of levels 2..L, the changed VPLs' links and class lists (shaders/lgh/update_links.glsl; the
+// class lengths right after the dirty bitmaps, so one fill clears both), the compaction's flags and the scans'
+// partials.
 struct UpdateScratch {
-    uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, flags = 0, flags_scan = 0,
-             bits_scan = 0, total = 0;
+    uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, class_len = 0, next = 0,
+             class_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
 };
-UpdateScratch update_scratch(const Plan& plan) {
+UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     UpdateScratch s;
     uint64_t o = 0;
     auto take = [&](uint64_t bytes) {
@@ -79,7 +93,10 @@ UpdateScratch update_scratch(const Plan& plan) {
     s.old_bits = take(words * 4);
     s.old_ranks = take(words * 4);
     s.dirty_bytes = (dirty_bits + 31) / 32 * 4 + 4;
-    s.dirty = take(s.dirty_bytes);
+    s.dirty = take(s.dirty_bytes + 8 * 4);
+    s.class_len = s.dirty + s.dirty_bytes;
+    s.next = take(uint64_t(changed) * 4);
+    s.class_cells = take(uint64_t(changed) * 8 * 4);
     s.flags = take((v + 1) * 4);
     s.flags_scan = take(scan_scratch_bytes(v + 1));
     s.bits_scan = take(scan_scratch_bytes(words));
@@ -132,29 +149,31 @@ rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity
                                  " MiB of per-cell counts (at most 512 MiB)")};
     GL_TRY_ASSIGN(counts_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
                                                     "lgh.update.counts"}));
+    GL_TRY_ASSIGN(heads_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                   "lgh.update.heads"}));
     GL_TRY_ASSIGN(status_, vk::Buffer::create(ctx, {16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
                                                     "lgh.update.status"}));
     max_levels_ = capacity.max_levels;
-    states_[0] = states_[1] = {};
+    states_[0] = states_[1] = states_[2] = {};
     return {};
 }
 
 LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph, bool with_spare) {
-    const vk::Buffer* bufs[3] = {&counts_, &status_, &spare_};
-    const char* names[3] = {"lgh.update.counts", "lgh.update.status", "lgh.update.sums"};
-    graph::ResourceState* states[3] = {&states_[0], &states_[1], &spare_state_};
-    BufferHandle* out[3] = {&handles_.counts, &handles_.status, &handles_.spare};
+    const vk::Buffer* bufs[4] = {&counts_, &heads_, &status_, &spare_};
+    const char* names[4] = {"lgh.update.counts", "lgh.update.heads", "lgh.update.status", "lgh.update.sums"};
+    graph::ResourceState* states[4] = {&states_[0], &states_[1], &states_[2], &spare_state_};
+    BufferHandle* out[4] = {&handles_.counts, &handles_.heads, &handles_.status, &handles_.spare};
     handles_ = {};
-    for (int i = 0; i < (with_spare ? 3 : 2); ++i) {
+    for (int i = 0; i < (with_spare ? 4 : 3); ++i) {
         *out[i] = passes::import_buffer(graph, names[i], *bufs[i], *states[i]);
     }
     return handles_;
 }
 
 void LghUpdateState::end_frame(const graph::FrameGraph& graph) {
-    const BufferHandle hs[3] = {handles_.counts, handles_.status, handles_.spare};
-    graph::ResourceState* states[3] = {&states_[0], &states_[1], &spare_state_};
-    for (int i = 0; i < 3; ++i) {
+    const BufferHandle hs[4] = {handles_.counts, handles_.heads, handles_.status, handles_.spare};
+    graph::ResourceState* states[4] = {&states_[0], &states_[1], &states_[2], &spare_state_};
+    for (int i = 0; i < 4; ++i) {
         if (!hs[i].valid()) continue;
         const graph::ResourceState s = graph.final_state(hs[i]);
         if (s.stage != 0) *states[i] = s;
@@ -180,7 +199,7 @@ rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const 
     GL_TRY_ASSIGN(const UpdatePipelines up, fetch_update_pipelines(env.pipelines));
     const LghUpdateState::Handles sh = state.import_into(g, false);
     struct Data {
-        BufferHandle vpls, header, counts;
+        BufferHandle vpls, header, counts, heads;
     };
     vk::Context* ctx = &env.ctx;
     const uint32_t capacity = std::max(input.capacity, 1u);
@@ -192,10 +211,12 @@ rt::Status add_lgh_update_counts(graph::FrameGraph& g, const LghEnv& env, const 
             d.vpls = b.read(input.vpls, Access::storage_read_compute);
             d.header = b.read(built.header, Access::storage_read_compute);
             d.counts = b.write(sh.counts, Access::storage_read_write_compute);   // cleared in the pass, then counted
+            d.heads = b.write(sh.heads, Access::storage_write_compute);           // cleared: no list yet
         },
         [=](graph::PassContext& pc, const Data& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
             r.fill(pc.buffer(d.counts), 0, VK_WHOLE_SIZE, 0);
+            r.fill(pc.buffer(d.heads), 0, VK_WHOLE_SIZE, 0);
             r.barrier();
             r.use(up.cells[3], CellsPush{r.address(pc.buffer(d.vpls)) + vpl_offset, 0, r.address(pc.buffer(d.counts)), 0,
                                          r.address(pc.buffer(d.counts)), capacity, 0, 0, 0, 0.0f, 0, 0, 0, 0});
@@ -222,7 +243,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     GL_TRY_ASSIGN(const UpdatePipelines up, fetch_update_pipelines(env.pipelines));
     const LghCapacity cap = storage.capacity();
     const Plan plan = make_plan(cap, params, cap.vpls, env.ctx.info().limits.maxComputeWorkGroupCount[0], max_bins);
-    const UpdateScratch us = update_scratch(plan);
+    const UpdateScratch us = update_scratch(plan, uint32_t(changed));
     // The compaction's scan flags in the update's scratch.
     Plan compact_plan = plan;
     compact_plan.scratch.flags = us.flags;
@@ -240,6 +261,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     const float max_flux = state.max_flux();
     const uint64_t words_bytes = (uint64_t(plan.bitmap.total_words) + 1) * 4;
     const uint32_t n_changed = uint32_t(changed);
+    const uint32_t max_groups_x = plan.max_groups_x;
 
     // Changed-VPL addresses (0 for an empty span: the shaders then read none).
     auto change_address = [](Recorder& r, graph::PassContext& pc, BufferHandle b, const LghChange& c) -> uint64_t {
@@ -248,7 +270,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-cells
     struct CellsData {
-        BufferHandle removed, added, header, counts, status, bits, ranks, scratch, count;
+        BufferHandle removed, added, header, counts, heads, status, bits, ranks, scratch, count, args;
     };
     const CellsData& cd = g.add_pass<CellsData>(
         "lgh-update-cells",
@@ -258,11 +280,13 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
                 d.added = b.read(in.added.vpls, Access::storage_read_compute);
             d.header = b.write(h.header, Access::storage_read_write_compute);
             d.counts = b.write(sh.counts, Access::storage_read_write_compute);
+            d.heads = b.write(sh.heads, Access::storage_read_write_compute);
             d.status = b.write(sh.status, Access::storage_read_write_compute);   // cleared in the pass
             d.bits = b.write(h.bits, Access::storage_read_write_compute);
             d.ranks = b.read(h.ranks, Access::storage_read_compute);             // copied aside
             d.scratch = b.write(b.create_buffer("lgh.update.scratch", {us.total}), Access::storage_read_write_compute);
             if (in.count.valid()) d.count = b.read(in.count, Access::storage_read_compute);
+            d.args = b.write(b.create_buffer("lgh.update.level1.args", {8 * 12}), Access::storage_write_compute);
         },
         [=](graph::PassContext& pc, const CellsData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
@@ -272,6 +296,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.copy(pc.buffer(d.bits), 0, scratch, us.old_bits, words_bytes);
             r.copy(pc.buffer(d.ranks), 0, scratch, us.old_ranks, words_bytes);
             r.fill(pc.buffer(d.status), 0, 16, 0);
+            r.fill(scratch, us.dirty, us.dirty_bytes + 8 * 4, 0);   // the dirty bitmaps and the class lengths
             r.barrier();
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
             const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
@@ -286,10 +311,20 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
                 else r.linear(n_changed);
                 r.barrier();
             }
+            const VkDeviceAddress sa = r.address(scratch);
+            const GroupPush gp{push.removed, push.added, r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len,
+                               sa + us.class_cells, sa + us.dirty, r.address(pc.buffer(d.args)), in.removed.count,
+                               in.added.count, in.paired ? 1u : 0u, n_changed, max_groups_x};
+            r.use(up.group[0], gp);
+            r.linear(n_changed);
+            r.barrier();
+            r.use(up.group[1], gp);
+            r.groups(1);
         });
     h.header = cd.header;
     h.bits = cd.bits;
-    BufferHandle counts = cd.counts, status = cd.status, scratch = cd.scratch;
+    BufferHandle counts = cd.counts, heads = cd.heads, status = cd.status, scratch = cd.scratch,
+                 level1_args = cd.args;
 
     // --- lgh-update-layout
     struct LayoutData {
@@ -326,7 +361,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-level1
     struct Level1Data {
-        BufferHandle removed, added, header, bits, ranks, sums, scratch;
+        BufferHandle removed, added, header, bits, ranks, sums, heads, scratch, args;
     };
     const Level1Data& l1 = g.add_pass<Level1Data>(
         "lgh-update-level1",
@@ -338,22 +373,29 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.bits = b.read(h.bits, Access::storage_read_compute);
             d.ranks = b.read(h.ranks, Access::storage_read_compute);
             d.sums = b.write(h.sums, Access::storage_read_write_compute);
-            d.scratch = b.write(scratch, Access::storage_read_write_compute);
+            d.heads = b.write(heads, Access::storage_read_write_compute);   // read, then reset to 0
+            d.scratch = b.read(scratch, Access::storage_read_compute);
+            d.args = b.read(level1_args, Access::indirect);
         },
         [=](graph::PassContext& pc, const Level1Data& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
             const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
-            r.fill(pc.buffer(d.scratch), us.dirty, us.dirty_bytes, 0);
-            r.barrier();
-            r.use(up.level1, Level1Push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
-                                        r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
-                                        r.address(pc.buffer(d.sums)), sa + us.dirty, in.removed.count, in.added.count,
-                                        in.paired ? 1u : 0u});
-            r.linear(in.paired ? in.removed.count : n_changed);
+            Level1Push push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
+                            r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)),
+                            r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len, sa + us.class_cells,
+                            in.removed.count, n_changed, 0};
+            for (uint32_t cls = 0; cls < 8; ++cls) {
+                push.cls = cls;
+                r.use(up.level1[0], push);
+                r.indirect(pc.buffer(d.args), cls);
+                r.barrier();
+            }
+            r.use(up.level1[1], push);
+            r.linear(n_changed);
         });
     h.sums = l1.sums;
-    scratch = l1.scratch;
+    heads = l1.heads;
 
     // --- lgh-update-gather: levels 2..L in turn (one pass: most levels gather only a few vertices)
     struct GData {
@@ -387,6 +429,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     g.export_resource(h.header);
     g.export_resource(status);
     g.export_resource(counts);
+    g.export_resource(heads);
     return h;
 }
 

@@ -52,17 +52,17 @@ LghCapacity update_capacity(const LghCapacity& cap, uint32_t required_vertices);
 // or the storage holds over twice that: the update's layout and compaction cost per vertex of capacity).
 bool update_refit_needed(const LghCapacity& cap, const shared::LghHeader& built);
 
-// The update's persistent buffers beside an LghStorage: the per-cell VPL counts, the status word and a second
-// raw-sums buffer of the storage's size (the update writes the re-laid-out sums there; swap_sums_with() then
+// The update's persistent buffers beside an LghStorage: the per-cell VPL counts, the per-cell list heads of the
+// changed VPLs (shaders/lgh/update_links.glsl; 0 between updates), the status word and a second raw-sums buffer of the storage's size (the update writes the re-laid-out sums there; swap_sums_with() then
 // exchanges it with the storage's).
 class LghUpdateState {
 public:
     // Sized for the storage's capacity: most levels (8^(max_levels - 1) cells) and vertices.
     rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
-    uint64_t bytes() const { return counts_.size() + status_.size() + spare_.size(); }
+    uint64_t bytes() const { return counts_.size() + heads_.size() + status_.size() + spare_.size(); }
     uint64_t spare_bytes() const { return spare_.size(); }
     struct Handles {
-        graph::BufferHandle counts, status, spare;
+        graph::BufferHandle counts, heads, status, spare;
     };
     Handles import_into(graph::FrameGraph& graph, bool with_spare);
     void end_frame(const graph::FrameGraph& graph);
@@ -85,9 +85,9 @@ private:
     bool has_grid_ = false;
     uint32_t max_valid_ = 0;
     float max_flux_ = 0.0f;
-    vk::Buffer counts_, status_, spare_;
+    vk::Buffer counts_, heads_, status_, spare_;
     uint32_t max_levels_ = 0;
-    graph::ResourceState states_[2], spare_state_;
+    graph::ResourceState states_[3], spare_state_;
     Handles handles_;
 };
 

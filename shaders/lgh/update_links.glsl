@@ -1,0 +1,28 @@
+// The dynamic update's changed VPLs grouped by level-1 cell (issue D1): lgh-update-cells links every changed
+// VPL into a list per cell (heads: a dense uint per level-1 cell, persistent and 0 between updates; next: one
+// per changed VPL; both hold entry + 1, 0 ends a list) and appends each cell the first time it is linked to the
+// list of its parity class ((x & 1) | (y & 1) << 1 | (z & 1) << 2). Cells of one class share no vertex, so
+// lgh-update-level1 adds a cell's contributions to its 8 corners without atomics, one class after the other.
+// Entry e of the changed VPLs is removed[e] for e < n_removed, else added[e - n_removed].
+#ifndef LGH_UPDATE_LINKS_GLSL
+#define LGH_UPDATE_LINKS_GLSL
+
+// Level-1 cell c as an index into the dense per-cell arrays (x fastest), and back.
+uint lgh_cell1_index(uvec3 c) {
+    uint r = hdr.level[0].res - 1u;
+    return c.x + r * (c.y + r * c.z);
+}
+uvec3 lgh_cell1_of(uint i) {
+    uint r = hdr.level[0].res - 1u;
+    return uvec3(i % r, (i / r) % r, i / (r * r));
+}
+uint lgh_cell_class(uvec3 c) { return (c.x & 1u) | ((c.y & 1u) << 1u) | ((c.z & 1u) << 2u); }
+
+Vpl lgh_changed_vpl(uint64_t removed, uint64_t added, uint n_removed, uint e) {
+    // (Two loads, not a ?: of structs: glslang stores the buffer's struct type into the local one.)
+    Vpl v;
+    if (e < n_removed) v = VplRef(removed).v[e];
+    else v = VplRef(added).v[e - n_removed];
+    return v;
+}
+#endif
