@@ -16,6 +16,8 @@ using graph::BufferHandle;
 namespace {
 
 uint64_t align256(uint64_t x) { return (x + 255) & ~uint64_t(255); }
+// The class counters of shaders/lgh/update_group.comp: lengths, first entries, cursors (8 each), touched cells.
+constexpr uint64_t k_class_words = 25;
 
 struct CellsPush {
     uint64_t removed, added, counts, bits, state;
@@ -29,7 +31,7 @@ struct MovePush {
     uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
 };
 struct GroupPush {
-    uint64_t removed, added, heads, next, class_len, class_cells, dirty, args;
+    uint64_t removed, added, heads, next, class_len, touched, class_cells, dirty, args;
     uint32_t n_removed, n_added, paired, capacity, max_groups_x;
 };
 struct Level1Push {
@@ -43,7 +45,7 @@ struct GatherDirtyPush {
 
 struct UpdatePipelines {
     const vk::Pipeline* cells[4];
-    const vk::Pipeline *group[2], *level1[2];
+    const vk::Pipeline *group[4], *level1[2];
     const vk::Pipeline *move, *gather;
 };
 
@@ -54,10 +56,12 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
         d.spec.set(0, m);
         GL_TRY_ASSIGN(p.cells[m], c.compute(rt::str("lgh/update_cells.comp:mode", m), d));
     }
-    for (uint32_t m = 0; m < 2; ++m) {
+    for (uint32_t m = 0; m < 4; ++m) {
         vk::ComputePipelineDesc g{"lgh/update_group.comp"};
         g.spec.set(0, m);
         GL_TRY_ASSIGN(p.group[m], c.compute(rt::str("lgh/update_group.comp:mode", m), g));
+    }
+    for (uint32_t m = 0; m < 2; ++m) {
         vk::ComputePipelineDesc l{"lgh/update_level1.comp"};
         l.spec.set(0, m);
         GL_TRY_ASSIGN(p.level1[m], c.compute(rt::str("lgh/update_level1.comp:mode", m), l));
@@ -73,7 +77,7 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
 // partials.
 struct UpdateScratch {
     uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, class_len = 0, next = 0,
-             class_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
+             touched = 0, class_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
 };
 UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     UpdateScratch s;
@@ -93,10 +97,11 @@ UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     s.old_bits = take(words * 4);
     s.old_ranks = take(words * 4);
     s.dirty_bytes = (dirty_bits + 31) / 32 * 4 + 4;
-    s.dirty = take(s.dirty_bytes + 8 * 4);
+    s.dirty = take(s.dirty_bytes + k_class_words * 4);
     s.class_len = s.dirty + s.dirty_bytes;
     s.next = take(uint64_t(changed) * 4);
-    s.class_cells = take(uint64_t(changed) * 8 * 4);
+    s.touched = take(uint64_t(changed) * 4);
+    s.class_cells = take(uint64_t(changed) * 4);
     s.flags = take((v + 1) * 4);
     s.flags_scan = take(scan_scratch_bytes(v + 1));
     s.bits_scan = take(scan_scratch_bytes(words));
@@ -296,7 +301,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.copy(pc.buffer(d.bits), 0, scratch, us.old_bits, words_bytes);
             r.copy(pc.buffer(d.ranks), 0, scratch, us.old_ranks, words_bytes);
             r.fill(pc.buffer(d.status), 0, 16, 0);
-            r.fill(scratch, us.dirty, us.dirty_bytes + 8 * 4, 0);   // the dirty bitmaps and the class lengths
+            r.fill(scratch, us.dirty, us.dirty_bytes + k_class_words * 4, 0);   // the dirty bitmaps, the class counters
             r.barrier();
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
             const CellsPush push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
@@ -313,13 +318,14 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             }
             const VkDeviceAddress sa = r.address(scratch);
             const GroupPush gp{push.removed, push.added, r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len,
-                               sa + us.class_cells, sa + us.dirty, r.address(pc.buffer(d.args)), in.removed.count,
-                               in.added.count, in.paired ? 1u : 0u, n_changed, max_groups_x};
-            r.use(up.group[0], gp);
-            r.linear(n_changed);
-            r.barrier();
-            r.use(up.group[1], gp);
-            r.groups(1);
+                               sa + us.touched, sa + us.class_cells, sa + us.dirty, r.address(pc.buffer(d.args)),
+                               in.removed.count, in.added.count, in.paired ? 1u : 0u, n_changed, max_groups_x};
+            for (uint32_t mode = 0; mode < 4; ++mode) {
+                r.use(up.group[mode], gp);
+                if (mode == 0 || mode == 2) r.linear(n_changed);   // MODE 2: the touched cells, at most one per entry
+                else r.groups(1);
+                if (mode < 3) r.barrier();
+            }
         });
     h.header = cd.header;
     h.bits = cd.bits;

@@ -2,9 +2,12 @@
 #extension GL_GOOGLE_include_directive : require
 // lgh-update-cells, last steps (issue D1; lgh/update_links.glsl): the changed VPLs grouped by level-1 cell.
 //   MODE 0  entry e (a valid changed VPL; of a pair that did not change at all, neither) is linked into its cell's
-//           list; the first entry of a cell appends the cell to its class list and marks it at every level >= 2
-//           in the dirty-cell bitmaps (lgh/update_dirty.glsl: the vertices gathered again)
-//   MODE 1  one invocation: the indirect dispatch arguments of lgh-update-level1, 8 threads per listed cell
+//           list; the first entry of a cell appends the cell to the list of touched cells, counts it in its
+//           class and marks it at every level >= 2 in the dirty-cell bitmaps (lgh/update_dirty.glsl: the
+//           vertices gathered again)
+//   MODE 1  one invocation: where each class's cells begin in the class lists (the classes one after the other)
+//   MODE 2  touched cell t is placed in its class's list
+//   MODE 3  one invocation: the indirect dispatch arguments of lgh-update-level1, 8 threads per listed cell
 layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 #include "lgh/update_dirty.glsl"
@@ -16,8 +19,9 @@ layout(push_constant, scalar) uniform Push {
     uint64_t added;
     uint64_t heads;        // uint per level-1 cell
     uint64_t next;         // uint per entry
-    uint64_t class_len;    // uint[8]
-    uint64_t class_cells;  // uint[8][capacity]
+    uint64_t class_len;    // uint[8] cells per class, uint[8] their first entry, uint[8] cursors, uint touched
+    uint64_t touched;      // uint[capacity]: the touched cells
+    uint64_t class_cells;  // uint[capacity]: the touched cells class by class
     uint64_t dirty;
     uint64_t args;         // uvec3[8]
     uint n_removed;
@@ -30,6 +34,23 @@ layout(push_constant, scalar) uniform Push {
 void main() {
     UintRef class_len = UintRef(pc.class_len);
     if (MODE == 1u) {
+        uint first = 0u;
+        for (uint k = 0u; k < 8u; ++k) {
+            class_len.v[8u + k] = first;
+            class_len.v[16u + k] = 0u;
+            first += class_len.v[k];
+        }
+        return;
+    }
+    if (MODE == 2u) {
+        uint t = linear_invocation_index();
+        if (t >= class_len.v[24]) return;
+        uint ci = UintRef(pc.touched).v[t];
+        uint cls = lgh_cell_class(lgh_cell1_of(ci));
+        UintRef(pc.class_cells).v[class_len.v[8u + cls] + atomicAdd(class_len.v[16u + cls], 1u)] = ci;
+        return;
+    }
+    if (MODE == 3u) {
         for (uint k = 0u; k < 8u; ++k) {
             uint groups = (8u * class_len.v[k] + 63u) / 64u;
             uint gx = min(groups, pc.max_groups_x);
@@ -55,9 +76,8 @@ void main() {
     uint before = atomicExchange(UintRef(pc.heads).v[ci], e + 1u);
     UintRef(pc.next).v[e] = before;
     if (before != 0u) return;
-    uint cls = lgh_cell_class(c);
-    uint slot = atomicAdd(class_len.v[cls], 1u);
-    UintRef(pc.class_cells).v[cls * pc.capacity + slot] = ci;
+    atomicAdd(class_len.v[lgh_cell_class(c)], 1u);
+    UintRef(pc.touched).v[atomicAdd(class_len.v[24], 1u)] = ci;
     // Level-l cells nest: the level-l cell of a point is its level-1 cell >> (l - 1), clamping included.
     for (uint l = 2u; l <= hdr.levels; ++l) lgh_dirty_mark(pc.dirty, l, c >> (l - 1u));
 }

@@ -26,7 +26,7 @@ layout(push_constant, scalar) uniform Push {
     uint64_t sums;
     uint64_t heads;
     uint64_t next;
-    uint64_t class_len;
+    uint64_t class_len;    // lgh/update_group.comp: cells per class, then each class's first entry
     uint64_t class_cells;
     uint n_removed;
     uint capacity;         // entries: n_removed + n_added
@@ -45,7 +45,7 @@ void main() {
     }
     uint slot = t >> 3u;
     if (slot >= UintRef(pc.class_len).v[pc.cls]) return;
-    uint ci = UintRef(pc.class_cells).v[pc.cls * pc.capacity + slot];
+    uint ci = UintRef(pc.class_cells).v[UintRef(pc.class_len).v[8u + pc.cls] + slot];
     uvec3 c = lgh_cell1_of(ci);
     uint o = t & 7u;
     uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);

@@ -1,7 +1,7 @@
 // The dynamic update's changed VPLs grouped by level-1 cell (issue D1): lgh-update-cells links every changed
 // VPL into a list per cell (heads: a dense uint per level-1 cell, persistent and 0 between updates; next: one
-// per changed VPL; both hold entry + 1, 0 ends a list) and appends each cell the first time it is linked to the
-// list of its parity class ((x & 1) | (y & 1) << 1 | (z & 1) << 2). Cells of one class share no vertex, so
+// per changed VPL; both hold entry + 1, 0 ends a list) and lists the touched cells by parity class
+// ((x & 1) | (y & 1) << 1 | (z & 1) << 2). Cells of one class share no vertex, so
 // lgh-update-level1 adds a cell's contributions to its 8 corners without atomics, one class after the other.
 // Entry e of the changed VPLs is removed[e] for e < n_removed, else added[e - n_removed].
 #ifndef LGH_UPDATE_LINKS_GLSL
