@@ -10,13 +10,15 @@
 //
 // One update, as graph passes (none of them reads every VPL):
 //   lgh-update-cells     the changed VPLs' cell counts, the cells' occupancy bits, the header's VPL counts; the
-//                        status word flags what the update cannot take (below)
+//                        status word flags what the update cannot take (below). The changed VPLs linked into a
+//                        list per level-1 cell, the touched cells listed by parity class and marked at every level
+//                        >= 2 (dirty-cell bitmaps; shaders/lgh/update_links.glsl)
 //   lgh-update-layout    vertex occupancy, ranks, per-level ranges and keys laid out again from the cell bits
 //                        (the build's dilation and scan, O(bitmap)); every vertex of the new layout takes its sums
 //                        from its old index (old bitmap, ranks and header copied aside first: O(bitmap)) into
 //                        the second sums buffer, new ones zero (O(vertices))
-//   lgh-update-level1    each changed VPL's 8 corner contributions added (negated when removed) with int64
-//                        atomics; its cell marked at every level >= 2 (dirty-cell bitmaps)
+//   lgh-update-level1    class by class, each touched cell's corners take the sum of its changed VPLs' quantized
+//                        contributions (negated when removed): no atomics, no two threads on one vertex
 //   lgh-update-gather    level by level (2..L), the vertices next to a marked cell gathered again from the
 //                        level below (the build's formula)
 //   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))

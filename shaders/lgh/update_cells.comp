@@ -91,12 +91,13 @@ void main() {
     } else if (MODE == 0u) {
         if (removal) {
             if (atomicAdd(counts.v[ci], 0xffffffffu) == 0u) atomicOr(state.v[0], 2u);
-            atomicAdd(hdr.valid_vpls, 0xffffffffu);
         } else {
             if (max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[0], 8u);
             atomicAdd(counts.v[ci], 1u);
-            atomicAdd(hdr.valid_vpls, 1u);
         }
+        // The valid count changes by one per counted VPL: one atomic per subgroup, not one per VPL on one word.
+        uint delta = subgroupAdd(removal ? 0xffffffffu : 1u);
+        if (subgroupElect()) atomicAdd(hdr.valid_vpls, delta);
     } else {
         uint bit = lgh_bit_index(c, l1.res, l1.row_words);
         uint m = 1u << (bit & 31u);
