@@ -256,6 +256,20 @@ void Recorder::scan(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress ds
     }
 }
 
+void Recorder::scan_first(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress dst, uint64_t n,
+                          VkDeviceAddress scratch, VkBuffer args, uint32_t slot) {
+    const uint64_t blocks = std::max<uint64_t>((n + k_scan_block - 1) / k_scan_block, 1);
+    use(pl.scan_blocks, ScanPush{src, dst, scratch, uint32_t(n)});
+    indirect(args, slot);
+    barrier();
+    if (blocks > 1) {   // the block totals past the scanned blocks are stale: only their own offsets read them
+        scan(pl, scratch, scratch, blocks, scratch + align256(blocks * 4), false);
+        use(pl.scan_add, ScanAddPush{dst, scratch, uint32_t(n)});
+        indirect(args, slot);
+        barrier();
+    }
+}
+
 // --- passes
 
 void record_bounds(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkDeviceAddress count,
@@ -398,10 +412,12 @@ void record_compact(Recorder& r, const Pipelines& pl, const Plan& plan, VkDevice
                     VkDeviceAddress keys, VkDeviceAddress sums, VkDeviceAddress lights) {
     const ScratchLayout& s = plan.scratch;
     const CompactPush push{keys, sums, scratch + s.flags, lights, plan.vertices};
+    // The stored vertices' flags and their scan, not the storage capacity's (finalize: k_args_vertex_scan).
     r.use(pl.emit, push);
-    r.linear(uint64_t(plan.vertices) + 1);
+    r.indirect(args_buffer, k_args_all_vertices);
     r.barrier();
-    r.scan(pl, scratch + s.flags, scratch + s.flags, uint64_t(plan.vertices) + 1, scratch + s.flags_scan, false);
+    r.scan_first(pl, scratch + s.flags, scratch + s.flags, uint64_t(plan.vertices) + 1, scratch + s.flags_scan,
+                 args_buffer, k_args_vertex_scan);
     r.use(pl.compact, push);
     r.indirect(args_buffer, k_args_all_vertices);
     r.barrier();

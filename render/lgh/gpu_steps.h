@@ -25,7 +25,8 @@ inline constexpr uint32_t k_args_all_vertices = 10;
 inline constexpr uint32_t k_args_heavy_chunks = 11;
 inline constexpr uint32_t k_args_runs = 12;
 inline constexpr uint32_t k_args_classes = 13;
-inline constexpr uint64_t k_args_bytes = 256;
+inline constexpr uint32_t k_args_vertex_scan = 21;   // the scan blocks of hdr.vertices + 1 values
+inline constexpr uint64_t k_args_bytes = 512;
 inline constexpr uint32_t k_sort_tile = 16384;      // keys per radix-sort workgroup (2048 per lane)
 inline constexpr uint32_t k_bounds_per_thread = 32;  // VPLs per invocation of the bounds reduction
 inline constexpr uint32_t k_scan_block = 2048;
@@ -90,6 +91,10 @@ public:
     // holds scan_scratch_bytes(n). Ends with a barrier.
     void scan(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress dst, uint64_t n, VkDeviceAddress scratch,
               bool popcount);
+    // The same for the first values only: as many blocks as the indirect arguments at `slot` of `args` say
+    // (at most n's); the values past them are left as they were.
+    void scan_first(const Pipelines& pl, VkDeviceAddress src, VkDeviceAddress dst, uint64_t n, VkDeviceAddress scratch,
+                    VkBuffer args, uint32_t slot);
 
 private:
     void use_raw(const vk::Pipeline* p, const void* push, size_t size);

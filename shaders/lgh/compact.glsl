@@ -7,7 +7,7 @@ layout(local_size_x = 64) in;
 layout(push_constant, scalar) uniform Push {
     uint64_t keys;
     uint64_t sums;
-    uint64_t flags;      // MODE 0: flags; MODE 1: their exclusive scan (capacity + 1 entries)
+    uint64_t flags;      // MODE 0: flags; MODE 1: their exclusive scan (hdr.vertices + 1 entries)
     uint64_t lights;
     uint capacity;
 } pc;
@@ -15,10 +15,8 @@ layout(push_constant, scalar) uniform Push {
 void main() {
     uint i = linear_invocation_index();
 #if MODE == 0
-    if (i > pc.capacity) return;
-    uint flag = 0u;
-    if (i < hdr.vertices && lgh_emit_at(pc.sums, i)) flag = 1u;
-    UintRef(pc.flags).v[i] = flag;
+    if (i >= hdr.vertices) return;   // (the exclusive scan's entries up to hdr.vertices read no flag past it)
+    UintRef(pc.flags).v[i] = lgh_emit_at(pc.sums, i) ? 1u : 0u;
 #else
     if (i >= hdr.vertices) return;
     UintRef prefix = UintRef(pc.flags);

@@ -45,4 +45,6 @@ void main() {
         write_args(args, l - 1u, count);
     }
     write_args(args, k_lgh_max_levels, hdr.vertices);
+    // The compaction's scan of hdr.vertices + 1 flags (render/lgh/gpu_steps.h: k_args_vertex_scan), 2048 per group.
+    write_args(args, 21u, (hdr.vertices + 2048u) / 2048u * 64u);
 }

@@ -12,6 +12,7 @@ layout(push_constant, scalar) uniform Push {
 
 void main() {
     uint block = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+    if (block * 2048u >= pc.n) return;   // a folded dispatch's spare groups
     uint add = UintRef(pc.offsets).v[block];
     if (add == 0u) return;
     UintRef dst = UintRef(pc.dst);

@@ -19,6 +19,7 @@ shared uint s_block;
 
 void main() {
     uint block = gl_WorkGroupID.x + gl_WorkGroupID.y * gl_NumWorkGroups.x;
+    if (block * 2048u >= max(pc.n, 1u)) return;   // a folded dispatch's spare groups (the whole group returns)
     uint base = block * 2048u + gl_LocalInvocationID.x * 8u;
     UintRef src = UintRef(pc.src);
     uint v[8];
