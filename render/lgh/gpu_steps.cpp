@@ -39,7 +39,7 @@ struct CellsPush { uint64_t keys, bits, flags; uint32_t n, sentinel; };
 struct RunsPush { uint64_t keys, scan, runs, class_first; uint32_t n, sentinel; };
 struct DilatePush { uint64_t bits; uint32_t level; };
 struct FinalizePush { uint64_t ranks, args; uint32_t capacity, max_groups_x; };
-struct EnumeratePush { uint64_t bits, ranks, keys; uint32_t words, capacity; };
+struct EnumeratePush { uint64_t bits, ranks, keys, kept_header, kept_bits, kept_ranks; uint32_t words, capacity; };
 struct Level1Push {
     uint64_t bits, ranks, keys, runs, class_first, records, sums, heavy, heavy_entry, heavy_map, partials;
     uint32_t chunk, heavy_capacity, chunk_capacity, cls;
@@ -351,7 +351,7 @@ void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAd
 
 void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
                           VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
-                          bool enumerate) {
+                          const KeptLayout& kept) {
     for (uint32_t l = 1; l <= plan.max_levels; ++l) {
         r.use(pl.dilate, DilatePush{bits, l});
         r.linear(plan.level_words[l - 1]);
@@ -361,9 +361,9 @@ void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, Vk
     r.use(pl.finalize, FinalizePush{ranks, args, plan.vertices, plan.max_groups_x});
     r.groups(1);
     r.barrier();
-    if (!enumerate) return;
     const uint32_t vertex_words = plan.bitmap.total_words - plan.bitmap.cell_words;
-    r.use(pl.enumerate, EnumeratePush{bits, ranks, keys, vertex_words, plan.vertices});
+    r.use(pl.enumerate, EnumeratePush{bits, ranks, keys, kept.header, kept.bits, kept.ranks, vertex_words,
+                                      plan.vertices});
     r.linear(vertex_words);
     r.barrier();
 }

@@ -111,13 +111,18 @@ void record_sort(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAdd
 void record_cells(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress vpls, VkBuffer scratch_buffer,
                   VkDeviceAddress scratch, VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks,
                   VkDeviceAddress keys, bool gather);
+// The layout the keys buffer holds keys of (the dynamic update: its header, bitmap and ranks before the change).
+struct KeptLayout {
+    VkDeviceAddress header = 0, bits = 0, ranks = 0;
+};
 // The vertex occupancy of every level dilated from the level-1 cell bits, the ranks, the header's per-level
-// ranges and the indirect arguments (finalize), and with `enumerate` the vertex keys (enumerate.comp);
-// scan_scratch holds scan_scratch_bytes(total_words + 1). Part of record_cells; the dynamic update (update.cpp)
-// lays a changed cell occupancy out with it (enumerating with its own shader). Ends with a barrier.
+// ranges and the indirect arguments (finalize), and the vertex keys (enumerate.comp); scan_scratch holds
+// scan_scratch_bytes(total_words + 1). Part of record_cells; the dynamic update (update.cpp) lays a changed cell
+// occupancy out with it, passing the layout before the change: a bitmap word whose bits and vertex index are the
+// same in both keeps its keys. Ends with a barrier.
 void record_vertex_layout(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scan_scratch,
                           VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
-                          bool enumerate = true);
+                          const KeptLayout& kept = {});
 void record_level1(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scratch, VkBuffer args_buffer,
                    VkDeviceAddress args, VkDeviceAddress bits, VkDeviceAddress ranks, VkDeviceAddress keys,
                    VkDeviceAddress sums, uint32_t chunk);

@@ -352,7 +352,8 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             Recorder r(*ctx, pc.cmd(), header_buf);
             const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
             record_vertex_layout(r, pl, plan, sa + us.bits_scan, r.address(pc.buffer(d.args)), r.address(pc.buffer(d.bits)),
-                                 r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)));
+                                 r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)),
+                                 KeptLayout{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks});
             r.use(up.move, MovePush{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks, r.address(pc.buffer(d.keys)),
                                     r.address(pc.buffer(d.old_sums)), r.address(pc.buffer(d.sums))});
             r.indirect(pc.buffer(d.args), k_args_all_vertices);

@@ -9,9 +9,14 @@ layout(push_constant, scalar) uniform Push {
     uint64_t bits;
     uint64_t ranks;
     uint64_t keys;
+    uint64_t kept_header;   // when not 0: the header, bitmap and ranks of the layout `keys` holds (the dynamic
+    uint64_t kept_bits;     // update's layout before the change); a word with the same bits at the same vertex
+    uint64_t kept_ranks;    // index already has its keys
     uint words;          // total words the host sized for
     uint capacity;
 } pc;
+
+layout(buffer_reference, scalar, buffer_reference_align = 4) buffer HeaderRef { LghHeader h; };
 
 void main() {
     uint w = hdr.cell_words + linear_invocation_index();
@@ -25,6 +30,10 @@ void main() {
     uint row = local / lv.row_words, xw = local % lv.row_words;
     uint y = row % lv.res, z = row / lv.res;
     uint idx = UintRef(pc.ranks).v[w] - hdr.cells;
+    if (pc.kept_header != 0UL && UintRef(pc.kept_bits).v[w] == word &&
+        UintRef(pc.kept_ranks).v[w] - HeaderRef(pc.kept_header).h.cells == idx &&
+        idx + uint(bitCount(word)) <= HeaderRef(pc.kept_header).h.vertices)
+        return;
     UintRef keys = UintRef(pc.keys);
     while (word != 0u) {
         uint b = uint(findLSB(word));
