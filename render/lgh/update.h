@@ -6,7 +6,8 @@
 // The grid is kept across updates: a build for updates uses LghGrid::Mode::update (the VPLs' bounds grown by a
 // margin, exponents with room for twice the VPLs and twice the largest flux; shared::lgh_update_header), so small
 // motions never move the root cell. Beside the storage an LghUpdateState keeps a VPL count per level-1 cell (dense,
-// 4 B x 8^(L-1): 8 MiB at L = 8), from which a cell's occupancy follows exactly.
+// 4 B x 8^(L-1): 8 MiB at L = 8), from which a cell's occupancy follows exactly, and as much again for the heads
+// of the per-cell lists the changed VPLs are grouped in (0 between updates).
 //
 // One update, as graph passes (none of them reads every VPL):
 //   lgh-update-cells     the changed VPLs' cell counts, the cells' occupancy bits, the header's VPL counts; the
