@@ -16,8 +16,12 @@ using graph::BufferHandle;
 namespace {
 
 uint64_t align256(uint64_t x) { return (x + 255) & ~uint64_t(255); }
-// The class counters of shaders/lgh/update_group.comp: lengths, first entries, cursors (8 each), touched cells.
-constexpr uint64_t k_class_words = 25;
+// The counters of shaders/lgh/update_group.comp: per class lengths, first entries, cursors (8 each), the touched
+// cells, then the marked cells of levels 2..10.
+constexpr uint64_t k_class_words = 25 + 9;
+constexpr uint64_t k_dirty_len_word = 25;
+// lgh-update-gather's indirect arguments: per level 2..10, by marked cells and by stored vertices.
+constexpr uint32_t k_gather_args = 2 * 9;
 
 struct CellsPush {
     uint64_t removed, added, counts, bits, state;
@@ -31,22 +35,22 @@ struct MovePush {
     uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
 };
 struct GroupPush {
-    uint64_t removed, added, heads, next, class_len, touched, class_cells, dirty, args;
-    uint32_t n_removed, n_added, paired, capacity, max_groups_x;
+    uint64_t removed, added, heads, next, class_len, touched, class_cells, dirty, dirty_cells, args;
+    uint32_t n_removed, n_added, paired, capacity, max_groups_x, max_levels;
 };
 struct Level1Push {
     uint64_t removed, added, bits, ranks, sums, heads, next, class_len, class_cells;
     uint32_t n_removed, capacity, cls;
 };
 struct GatherDirtyPush {
-    uint64_t bits, ranks, keys, sums, dirty;
-    uint32_t level;
+    uint64_t bits, ranks, keys, sums, dirty, dirty_len, dirty_cells;
+    uint32_t capacity, max_levels, level;
 };
 
 struct UpdatePipelines {
     const vk::Pipeline* cells[4];
-    const vk::Pipeline *group[4], *level1[2];
-    const vk::Pipeline *move, *gather;
+    const vk::Pipeline *group[5], *level1[2], *gather[2];   // gather[1]: by marked cells
+    const vk::Pipeline* move;
 };
 
 rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
@@ -56,7 +60,7 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
         d.spec.set(0, m);
         GL_TRY_ASSIGN(p.cells[m], c.compute(rt::str("lgh/update_cells.comp:mode", m), d));
     }
-    for (uint32_t m = 0; m < 4; ++m) {
+    for (uint32_t m = 0; m < 5; ++m) {
         vk::ComputePipelineDesc g{"lgh/update_group.comp"};
         g.spec.set(0, m);
         GL_TRY_ASSIGN(p.group[m], c.compute(rt::str("lgh/update_group.comp:mode", m), g));
@@ -67,7 +71,11 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
         GL_TRY_ASSIGN(p.level1[m], c.compute(rt::str("lgh/update_level1.comp:mode", m), l));
     }
     GL_TRY_ASSIGN(p.move, c.compute("lgh/update_move.comp"));
-    GL_TRY_ASSIGN(p.gather, c.compute("lgh/update_gather.comp"));
+    for (uint32_t m = 0; m < 2; ++m) {
+        vk::ComputePipelineDesc g{"lgh/update_gather.comp"};
+        g.spec.set(0, m);
+        GL_TRY_ASSIGN(p.gather[m], c.compute(rt::str("lgh/update_gather.comp:list", m), g));
+    }
     return p;
 }
 
@@ -77,7 +85,7 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
 // partials.
 struct UpdateScratch {
     uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, class_len = 0, next = 0,
-             touched = 0, class_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
+             touched = 0, class_cells = 0, dirty_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
 };
 UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     UpdateScratch s;
@@ -89,9 +97,11 @@ UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     };
     const uint64_t v = plan.vertices, words = uint64_t(plan.bitmap.total_words) + 1;
     uint64_t dirty_bits = 0;   // cells of levels 2..L (of the most levels the storage holds)
+    uint64_t dirty_listed = 0;  // their lists: at most one entry per changed VPL (shared lgh_dirty_list_first)
     for (uint32_t l = 2; l <= plan.max_levels; ++l) {
         const uint64_t r = shared::lgh_level_res(plan.max_levels, l) - 1;
         dirty_bits += r * r * r;
+        dirty_listed += std::min<uint64_t>(changed, r * r * r);
     }
     s.old_header = take(sizeof(shared::LghHeader));
     s.old_bits = take(words * 4);
@@ -102,6 +112,7 @@ UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     s.next = take(uint64_t(changed) * 4);
     s.touched = take(uint64_t(changed) * 4);
     s.class_cells = take(uint64_t(changed) * 4);
+    s.dirty_cells = take(dirty_listed * 4);
     s.flags = take((v + 1) * 4);
     s.flags_scan = take(scan_scratch_bytes(v + 1));
     s.bits_scan = take(scan_scratch_bytes(words));
@@ -318,8 +329,9 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             }
             const VkDeviceAddress sa = r.address(scratch);
             const GroupPush gp{push.removed, push.added, r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len,
-                               sa + us.touched, sa + us.class_cells, sa + us.dirty, r.address(pc.buffer(d.args)),
-                               in.removed.count, in.added.count, in.paired ? 1u : 0u, n_changed, max_groups_x};
+                               sa + us.touched, sa + us.class_cells, sa + us.dirty, sa + us.dirty_cells,
+                               r.address(pc.buffer(d.args)), in.removed.count, in.added.count, in.paired ? 1u : 0u,
+                               n_changed, max_groups_x, cap.max_levels};
             for (uint32_t mode = 0; mode < 4; ++mode) {
                 r.use(up.group[mode], gp);
                 if (mode == 0 || mode == 2) r.linear(n_changed);   // MODE 2: the touched cells, at most one per entry
@@ -368,7 +380,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-level1
     struct Level1Data {
-        BufferHandle removed, added, header, bits, ranks, sums, heads, scratch, args;
+        BufferHandle removed, added, header, bits, ranks, sums, heads, scratch, args, gather_args;
     };
     const Level1Data& l1 = g.add_pass<Level1Data>(
         "lgh-update-level1",
@@ -383,11 +395,20 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.heads = b.write(heads, Access::storage_read_write_compute);   // read, then reset to 0
             d.scratch = b.read(scratch, Access::storage_read_compute);
             d.args = b.read(level1_args, Access::indirect);
+            d.gather_args = b.write(b.create_buffer("lgh.update.gather.args", {k_gather_args * 12}),
+                                    Access::storage_write_compute);
         },
         [=](graph::PassContext& pc, const Level1Data& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
             const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
+            // The gather's arguments, now that the layout's per-level vertex counts are known.
+            GroupPush gp{};
+            gp.class_len = sa + us.class_len;
+            gp.args = r.address(pc.buffer(d.gather_args));
+            gp.max_groups_x = max_groups_x;
+            r.use(up.group[4], gp);
+            r.groups(1);
             Level1Push push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                             r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)),
                             r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len, sa + us.class_cells,
@@ -403,8 +424,10 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
         });
     h.sums = l1.sums;
     heads = l1.heads;
+    const BufferHandle gather_args = l1.gather_args;
 
-    // --- lgh-update-gather: levels 2..L in turn (one pass: most levels gather only a few vertices)
+    // --- lgh-update-gather: levels 2..L in turn, the corners of each level's marked cells (one pass: most levels
+    // gather only a few vertices)
     struct GData {
         BufferHandle header, args, bits, ranks, keys, sums, scratch;
     };
@@ -412,7 +435,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
         "lgh-update-gather",
         [&](graph::Builder& b, GData& d) {
             d.header = b.read(h.header, Access::storage_read_compute);
-            d.args = b.read(args, Access::indirect);
+            d.args = b.read(gather_args, Access::indirect);
             d.bits = b.read(h.bits, Access::storage_read_compute);
             d.ranks = b.read(h.ranks, Access::storage_read_compute);
             d.keys = b.read(h.keys, Access::storage_read_compute);
@@ -421,11 +444,16 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
         },
         [=](graph::PassContext& pc, const GData& d) {
             Recorder r(*ctx, pc.cmd(), header_buf);
+            const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
             for (uint32_t l = 2; l <= cap.max_levels; ++l) {
-                r.use(up.gather, GatherDirtyPush{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
-                                                 r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
-                                                 r.address(pc.buffer(d.scratch)) + us.dirty, l});
-                r.indirect(pc.buffer(d.args), l - 1);
+                const GatherDirtyPush push{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
+                                           r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
+                                           sa + us.dirty, sa + us.class_len + k_dirty_len_word * 4,
+                                           sa + us.dirty_cells, n_changed, cap.max_levels, l};
+                for (uint32_t by_list = 0; by_list < 2; ++by_list) {   // one of the two has 0 groups
+                    r.use(up.gather[by_list], push);
+                    r.indirect(pc.buffer(d.args), 2 * (l - 2) + (by_list ? 0 : 1));
+                }
                 r.barrier();
             }
         });

@@ -3,11 +3,15 @@
 // lgh_fixed_restrict). Applied level after level this is exactly the gather from level 1 with the level-l
 // hat weights w_V(u) (= scattering every VPL into level l); 27 reads a vertex, 27 loop iterations.
 // With LGH_GATHER_DIRTY (lgh-update-gather, issue D1) only the vertices next to a cell marked in the dirty-cell
-// bitmaps (lgh/update_dirty.glsl) are gathered.
+// bitmaps (lgh/update_dirty.glsl) are gathered, found one of two ways (whichever takes fewer threads: the update
+// dispatches one of them per level): with k_list, thread t takes corner t % 8 of the level's marked cell t / 8
+// (the bitmaps' lists) and of the marked cells around a vertex the first in x-fastest order gathers it; without,
+// thread t takes the level's stored vertex t and gathers it when one of its cells is marked.
 layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 #ifdef LGH_GATHER_DIRTY
 #include "lgh/update_dirty.glsl"
+layout(constant_id = 0) const bool k_list = true;
 #endif
 
 layout(push_constant, scalar) uniform Push {
@@ -17,21 +21,17 @@ layout(push_constant, scalar) uniform Push {
     uint64_t sums;
 #ifdef LGH_GATHER_DIRTY
     uint64_t dirty;
+    uint64_t dirty_len;     // uint per level 2..L: marked cells listed
+    uint64_t dirty_cells;   // the lists (lgh_dirty_list_first)
+    uint capacity;          // changed VPLs: what the lists were sized for
+    uint max_levels;
 #endif
     uint level;
 } pc;
 
-void main() {
-    uint i = linear_invocation_index();
-    if (pc.level > hdr.levels) return;
-    LghLevel lv = hdr.level[pc.level - 1u];
-    if (i >= lv.count) return;
+// Vertex v of level pc.level gathered from level pc.level - 1.
+LghAcc gather_vertex(uvec3 v) {
     LghLevel fl = hdr.level[pc.level - 2u];
-    uint vi = lv.first + i;
-    uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
-#ifdef LGH_GATHER_DIRTY
-    if (!lgh_dirty_vertex(pc.dirty, pc.level, v)) return;
-#endif
     ivec3 v2 = 2 * ivec3(v);
     UintRef bits = UintRef(pc.bits);
     UintRef ranks = UintRef(pc.ranks);
@@ -58,5 +58,41 @@ void main() {
                 window >>= 1u;
             }
         }
-    lgh_store(pc.sums, vi, acc);
+    return acc;
+}
+
+void main() {
+    uint t = linear_invocation_index();
+    if (pc.level > hdr.levels) return;
+#ifdef LGH_GATHER_DIRTY
+    uint vi;
+    uvec3 v;
+    if (k_list) {
+        uint slot = t >> 3u;
+        if (slot >= UintRef(pc.dirty_len).v[pc.level - 2u]) return;
+        uint r = hdr.level[pc.level - 1u].res - 1u;   // cells per axis
+        uint ci = UintRef(pc.dirty_cells).v[lgh_dirty_list_first(pc.capacity, pc.max_levels, pc.level) + slot];
+        uvec3 c = uvec3(ci % r, (ci / r) % r, ci / (r * r));
+        uint o = t & 7u;
+        v = c + uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);
+        if (lgh_dirty_vertex_before(pc.dirty, pc.level, v, ci)) return;   // an earlier marked cell gathers it
+        UintRef bits = UintRef(pc.bits);
+        uint bit = lgh_level_bit(pc.level, v);
+        if (!lgh_bit_test(bits, bit)) return;
+        vi = lgh_rank(bits, UintRef(pc.ranks), bit) - hdr.cells;
+        if (vi >= hdr.vertices) return;
+    } else {
+        LghLevel lv = hdr.level[pc.level - 1u];
+        if (t >= lv.count) return;
+        vi = lv.first + t;
+        v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
+        if (!lgh_dirty_vertex(pc.dirty, pc.level, v)) return;
+    }
+#else
+    LghLevel lv = hdr.level[pc.level - 1u];
+    if (t >= lv.count) return;
+    uint vi = lv.first + t;
+    uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
+#endif
+    lgh_store(pc.sums, vi, gather_vertex(v));
 }

@@ -3,11 +3,14 @@
 // lgh-update-cells, last steps (issue D1; lgh/update_links.glsl): the changed VPLs grouped by level-1 cell.
 //   MODE 0  entry e (a valid changed VPL; of a pair that did not change at all, neither) is linked into its cell's
 //           list; the first entry of a cell appends the cell to the list of touched cells, counts it in its
-//           class and marks it at every level >= 2 in the dirty-cell bitmaps (lgh/update_dirty.glsl: the
-//           vertices gathered again)
+//           class and marks its cell at every level >= 2 in the dirty-cell bitmaps, listing the cells marked
+//           first (lgh/update_dirty.glsl: the vertices gathered again)
 //   MODE 1  one invocation: where each class's cells begin in the class lists (the classes one after the other)
 //   MODE 2  touched cell t is placed in its class's list
 //   MODE 3  one invocation: the indirect dispatch arguments of lgh-update-level1, 8 threads per listed cell
+//   MODE 4  one invocation, after the layout: those of lgh-update-gather, per level 2..L either 8 threads per
+//           marked cell (lgh/gather.glsl's k_list) or one per stored vertex of the level, whichever is fewer; the
+//           other's are 0
 layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 #include "lgh/update_dirty.glsl"
@@ -19,17 +22,28 @@ layout(push_constant, scalar) uniform Push {
     uint64_t added;
     uint64_t heads;        // uint per level-1 cell
     uint64_t next;         // uint per entry
-    uint64_t class_len;    // uint[8] cells per class, uint[8] their first entry, uint[8] cursors, uint touched
+    uint64_t class_len;    // uint[8] cells per class, uint[8] their first entry, uint[8] cursors, uint touched,
+                           // uint[9] marked cells of levels 2..10
     uint64_t touched;      // uint[capacity]: the touched cells
     uint64_t class_cells;  // uint[capacity]: the touched cells class by class
     uint64_t dirty;
-    uint64_t args;         // uvec3[8]
+    uint64_t dirty_cells;  // the marked cells' lists (lgh_dirty_list_first)
+    uint64_t args;         // MODE 3: uvec3[8] per class; MODE 4: uvec3[2][9] per level 2..10 (by list, by vertex)
     uint n_removed;
     uint n_added;
     uint paired;           // added[k] replaces removed[k]
     uint capacity;         // n_removed + n_added
     uint max_groups_x;
+    uint max_levels;       // what the storage holds (the lists' sizes)
 } pc;
+
+void write_args(uint slot, uint threads) {
+    uint groups = (threads + 63u) / 64u;
+    uint gx = min(groups, pc.max_groups_x);
+    UintRef(pc.args).v[3u * slot] = gx;
+    UintRef(pc.args).v[3u * slot + 1u] = gx == 0u ? 1u : (groups + gx - 1u) / gx;
+    UintRef(pc.args).v[3u * slot + 2u] = 1u;
+}
 
 void main() {
     UintRef class_len = UintRef(pc.class_len);
@@ -51,12 +65,15 @@ void main() {
         return;
     }
     if (MODE == 3u) {
-        for (uint k = 0u; k < 8u; ++k) {
-            uint groups = (8u * class_len.v[k] + 63u) / 64u;
-            uint gx = min(groups, pc.max_groups_x);
-            UintRef(pc.args).v[3u * k] = gx;
-            UintRef(pc.args).v[3u * k + 1u] = gx == 0u ? 1u : (groups + gx - 1u) / gx;
-            UintRef(pc.args).v[3u * k + 2u] = 1u;
+        for (uint k = 0u; k < 8u; ++k) write_args(k, 8u * class_len.v[k]);
+        return;
+    }
+    if (MODE == 4u) {
+        for (uint l = 2u; l <= k_lgh_max_levels; ++l) {
+            uint listed = l <= hdr.levels ? 8u * class_len.v[25u + l - 2u] : 0u;
+            uint stored = l <= hdr.levels && listed != 0u ? hdr.level[l - 1u].count : 0u;
+            write_args(2u * (l - 2u), listed <= stored ? listed : 0u);
+            write_args(2u * (l - 2u) + 1u, listed <= stored ? 0u : stored);
         }
         return;
     }
@@ -79,5 +96,11 @@ void main() {
     atomicAdd(class_len.v[lgh_cell_class(c)], 1u);
     UintRef(pc.touched).v[atomicAdd(class_len.v[24], 1u)] = ci;
     // Level-l cells nest: the level-l cell of a point is its level-1 cell >> (l - 1), clamping included.
-    for (uint l = 2u; l <= hdr.levels; ++l) lgh_dirty_mark(pc.dirty, l, c >> (l - 1u));
+    for (uint l = 2u; l <= hdr.levels; ++l) {
+        uvec3 cl = c >> (l - 1u);
+        if (!lgh_dirty_mark(pc.dirty, l, cl)) continue;
+        uint r = hdr.level[l - 1u].res - 1u;
+        uint k = atomicAdd(class_len.v[25u + l - 2u], 1u);
+        UintRef(pc.dirty_cells).v[lgh_dirty_list_first(pc.capacity, pc.max_levels, l) + k] = cl.x + r * (cl.y + r * cl.z);
+    }
 }
