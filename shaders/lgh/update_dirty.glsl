@@ -38,20 +38,7 @@ uint lgh_dirty_list_first(uint changed, uint max_levels, uint level) {
     return first;
 }
 
-// Whether vertex v of `level` has a marked cell.
-bool lgh_dirty_vertex(uint64_t dirty, uint level, uvec3 v) {
-    uint r = hdr.level[level - 1u].res - 1u;
-    for (uint o = 0u; o < 8u; ++o) {
-        uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);
-        if (any(greaterThan(ob, v))) continue;
-        uvec3 c = v - ob;
-        if (any(greaterThanEqual(c, uvec3(r)))) continue;
-        if (lgh_dirty_test(dirty, level, c)) return true;
-    }
-    return false;
-}
-
-// Whether a marked cell of `level` around vertex v comes before cell `ci` (its index within the level).
+// Whether a marked cell of `level` around vertex v comes before cell `ci` (its index within the level, x fastest).
 bool lgh_dirty_vertex_before(uint64_t dirty, uint level, uvec3 v, uint ci) {
     uint r = hdr.level[level - 1u].res - 1u;
     for (uint o = 0u; o < 8u; ++o) {
@@ -63,5 +50,8 @@ bool lgh_dirty_vertex_before(uint64_t dirty, uint level, uvec3 v, uint ci) {
     }
     return false;
 }
+
+// Whether vertex v of `level` has a marked cell.
+bool lgh_dirty_vertex(uint64_t dirty, uint level, uvec3 v) { return lgh_dirty_vertex_before(dirty, level, v, 0xffffffffu); }
 
 #endif
