@@ -15,13 +15,15 @@
 //                        list per level-1 cell, the touched cells listed by parity class and marked at every level
 //                        >= 2 (dirty-cell bitmaps; shaders/lgh/update_links.glsl)
 //   lgh-update-layout    vertex occupancy, ranks, per-level ranges and keys laid out again from the cell bits
-//                        (the build's dilation and scan, O(bitmap)); every vertex of the new layout takes its sums
+//                        (the build's dilation and scan, O(bitmap); a bitmap word whose bits and vertex index did
+//                        not change keeps its keys); every vertex of the new layout takes its sums
 //                        from its old index (old bitmap, ranks and header copied aside first: O(bitmap)) into
 //                        the second sums buffer, new ones zero (O(vertices))
 //   lgh-update-level1    class by class, each touched cell's corners take the sum of its changed VPLs' quantized
 //                        contributions (negated when removed): no atomics, no two threads on one vertex
 //   lgh-update-gather    level by level (2..L), the vertices next to a marked cell gathered again from the
-//                        level below (the build's formula)
+//                        level below (the build's formula): the marked cells' corners, or every vertex of the
+//                        level tested when that is fewer threads
 //   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))
 // Cost: O(changed VPLs) for the deltas, O(stored vertices + bitmap words) for the layout and the compaction;
 // the build's O(VPLs) bounds, sort and level-1 gather are what it saves.
