@@ -39,8 +39,8 @@ struct GroupPush {
     uint32_t n_removed, n_added, paired, capacity, max_groups_x, max_levels;
 };
 struct Level1Push {
-    uint64_t removed, added, bits, ranks, sums, heads, next, class_len, class_cells;
-    uint32_t n_removed, capacity, cls;
+    uint64_t removed, added, bits, ranks, sums, heads, next, class_len, class_cells, touched;
+    uint32_t n_removed, cls;
 };
 struct GatherDirtyPush {
     uint64_t bits, ranks, keys, sums, dirty, dirty_len, dirty_cells;
@@ -53,29 +53,23 @@ struct UpdatePipelines {
     const vk::Pipeline* move;
 };
 
+// The pipelines of `shader` with spec constant 0 = 0..n-1.
+rt::Status fetch_modes(passes::PipelineCache& c, const char* shader, uint32_t n, const vk::Pipeline** out) {
+    for (uint32_t m = 0; m < n; ++m) {
+        vk::ComputePipelineDesc d{shader};
+        d.spec.set(0, m);
+        GL_TRY_ASSIGN(out[m], c.compute(rt::str(shader, ":mode", m), d));
+    }
+    return {};
+}
+
 rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
     UpdatePipelines p{};
-    for (uint32_t m = 0; m < 4; ++m) {
-        vk::ComputePipelineDesc d{"lgh/update_cells.comp"};
-        d.spec.set(0, m);
-        GL_TRY_ASSIGN(p.cells[m], c.compute(rt::str("lgh/update_cells.comp:mode", m), d));
-    }
-    for (uint32_t m = 0; m < 5; ++m) {
-        vk::ComputePipelineDesc g{"lgh/update_group.comp"};
-        g.spec.set(0, m);
-        GL_TRY_ASSIGN(p.group[m], c.compute(rt::str("lgh/update_group.comp:mode", m), g));
-    }
-    for (uint32_t m = 0; m < 2; ++m) {
-        vk::ComputePipelineDesc l{"lgh/update_level1.comp"};
-        l.spec.set(0, m);
-        GL_TRY_ASSIGN(p.level1[m], c.compute(rt::str("lgh/update_level1.comp:mode", m), l));
-    }
+    GL_TRY(fetch_modes(c, "lgh/update_cells.comp", 4, p.cells));
+    GL_TRY(fetch_modes(c, "lgh/update_group.comp", 5, p.group));
+    GL_TRY(fetch_modes(c, "lgh/update_level1.comp", 2, p.level1));
+    GL_TRY(fetch_modes(c, "lgh/update_gather.comp", 2, p.gather));
     GL_TRY_ASSIGN(p.move, c.compute("lgh/update_move.comp"));
-    for (uint32_t m = 0; m < 2; ++m) {
-        vk::ComputePipelineDesc g{"lgh/update_gather.comp"};
-        g.spec.set(0, m);
-        GL_TRY_ASSIGN(p.gather[m], c.compute(rt::str("lgh/update_gather.comp:list", m), g));
-    }
     return p;
 }
 
@@ -412,7 +406,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             Level1Push push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                             r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)),
                             r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len, sa + us.class_cells,
-                            in.removed.count, n_changed, 0};
+                            sa + us.touched, in.removed.count, 0};
             for (uint32_t cls = 0; cls < 8; ++cls) {
                 push.cls = cls;
                 r.use(up.level1[0], push);
@@ -420,7 +414,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
                 r.barrier();
             }
             r.use(up.level1[1], push);
-            r.linear(n_changed);
+            r.linear(n_changed);   // the touched cells: at most one per changed VPL
         });
     h.sums = l1.sums;
     heads = l1.heads;

@@ -38,6 +38,16 @@ layout(buffer_reference, scalar, buffer_reference_align = 4) buffer VplRef { Vpl
 layout(buffer_reference, scalar, buffer_reference_align = 4) buffer RecordRef { LghRecord v[]; };
 layout(buffer_reference, scalar, buffer_reference_align = 4) buffer LightRef { GridLight v[]; };
 
+// Indirect dispatch arguments at `slot` of args (uvec3 per slot) for `threads` invocations in groups of 64,
+// folded into y past max_groups_x groups (linear_invocation_index() unfolds them).
+void lgh_write_args(UintRef args, uint slot, uint threads, uint max_groups_x) {
+    uint groups = (threads + 63u) / 64u;
+    uint gx = min(groups, max_groups_x);
+    args.v[3u * slot] = gx;
+    args.v[3u * slot + 1u] = gx == 0u ? 1u : (groups + gx - 1u) / gx;
+    args.v[3u * slot + 2u] = 1u;
+}
+
 // Shaders that only read the header see it as a uniform buffer: llvmpipe loads a uniform-offset uniform once
 // and broadcasts it, where every storage-buffer load is repeated per invocation.
 #ifdef LGH_HEADER_WRITE

@@ -13,14 +13,7 @@ layout(push_constant, scalar) uniform Push {
     uint max_groups_x;
 } pc;
 
-void write_args(UintRef args, uint slot, uint threads) {
-    uint groups = (threads + 63u) / 64u;
-    uint gx = min(groups, pc.max_groups_x);
-    uint gy = gx == 0u ? 1u : (groups + gx - 1u) / gx;
-    args.v[3u * slot] = gx;
-    args.v[3u * slot + 1u] = gy;
-    args.v[3u * slot + 2u] = 1u;
-}
+void write_args(UintRef args, uint slot, uint threads) { lgh_write_args(args, slot, threads, pc.max_groups_x); }
 
 void main() {
     UintRef ranks = UintRef(pc.ranks);

@@ -64,9 +64,9 @@ LghAcc gather_vertex(uvec3 v) {
 void main() {
     uint t = linear_invocation_index();
     if (pc.level > hdr.levels) return;
-#ifdef LGH_GATHER_DIRTY
     uint vi;
     uvec3 v;
+#ifdef LGH_GATHER_DIRTY
     if (k_list) {
         uint slot = t >> 3u;
         if (slot >= UintRef(pc.dirty_len).v[pc.level - 2u]) return;
@@ -81,18 +81,16 @@ void main() {
         if (!lgh_bit_test(bits, bit)) return;
         vi = lgh_rank(bits, UintRef(pc.ranks), bit) - hdr.cells;
         if (vi >= hdr.vertices) return;
-    } else {
+    } else
+#endif
+    {
         LghLevel lv = hdr.level[pc.level - 1u];
         if (t >= lv.count) return;
         vi = lv.first + t;
         v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
+#ifdef LGH_GATHER_DIRTY
         if (!lgh_dirty_vertex(pc.dirty, pc.level, v)) return;
-    }
-#else
-    LghLevel lv = hdr.level[pc.level - 1u];
-    if (t >= lv.count) return;
-    uint vi = lv.first + t;
-    uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[vi]);
 #endif
+    }
     lgh_store(pc.sums, vi, gather_vertex(v));
 }

@@ -13,13 +13,7 @@ layout(push_constant, scalar) uniform Push {
     uint which;
 } pc;
 
-void write_args(UintRef args, uint slot, uint threads) {
-    uint groups = (threads + 63u) / 64u;
-    uint gx = min(groups, pc.max_groups_x);
-    args.v[3u * slot] = gx;
-    args.v[3u * slot + 1u] = gx == 0u ? 1u : (groups + gx - 1u) / gx;
-    args.v[3u * slot + 2u] = 1u;
-}
+void write_args(UintRef args, uint slot, uint threads) { lgh_write_args(args, slot, threads, pc.max_groups_x); }
 
 void main() {
     UintRef args = UintRef(pc.args);

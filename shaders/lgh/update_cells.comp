@@ -11,6 +11,7 @@
 #define LGH_HEADER_WRITE
 layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
+#include "lgh/update_links.glsl"
 
 layout(constant_id = 0) const uint MODE = 0u;
 layout(push_constant, scalar) uniform Push {
@@ -36,11 +37,6 @@ bool inside_root(vec3 p) {
     return all(greaterThanEqual(q, vec3(0.0f))) && all(lessThanEqual(q, vec3(top)));
 }
 
-uint cell_index(uvec3 c) {
-    uint r = hdr.level[0].res - 1u;
-    return c.x + r * (c.y + r * c.z);
-}
-
 void main() {
     UintRef state = UintRef(pc.state);
     if (MODE == 2u) {
@@ -59,16 +55,10 @@ void main() {
     } else if (i >= pc.n_removed + pc.n_added) {
         return;
     }
-    // (Two loads, not a ?: of structs: glslang stores the buffer's struct type into the local one.)
-    Vpl v;
-    if (removal) v = VplRef(pc.removed).v[i];
-    else v = VplRef(pc.added).v[i - pc.n_removed];
+    Vpl v = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, i);
     if (!lgh_vpl_valid(v.position, v.flux)) return;
     if (MODE != 3u && pc.paired != 0u) {   // the pair's other VPL: same valid cell, nothing to count
-        uint k = removal ? i : i - pc.n_removed;
-        Vpl w;
-        if (removal) w = VplRef(pc.added).v[k];
-        else w = VplRef(pc.removed).v[k];
+        Vpl w = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, lgh_partner_entry(i, pc.n_removed));
         vec3 fv, fw;
         if (lgh_vpl_valid(w.position, w.flux) && inside_root(v.position) && inside_root(w.position) &&
             lgh_locate(v.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, fv) ==
@@ -85,7 +75,7 @@ void main() {
     vec3 f;
     uvec3 c = lgh_locate(v.position, hdr.origin, hdr.inv_h1, l1.res, f);
     UintRef counts = UintRef(pc.counts);
-    uint ci = cell_index(c);
+    uint ci = lgh_cell1_index(c);
     if (MODE == 3u) {
         atomicAdd(counts.v[ci], 1u);
     } else if (MODE == 0u) {

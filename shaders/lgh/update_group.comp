@@ -22,8 +22,7 @@ layout(push_constant, scalar) uniform Push {
     uint64_t added;
     uint64_t heads;        // uint per level-1 cell
     uint64_t next;         // uint per entry
-    uint64_t class_len;    // uint[8] cells per class, uint[8] their first entry, uint[8] cursors, uint touched,
-                           // uint[9] marked cells of levels 2..10
+    uint64_t class_len;    // the counters (lgh/update_links.glsl)
     uint64_t touched;      // uint[capacity]: the touched cells
     uint64_t class_cells;  // uint[capacity]: the touched cells class by class
     uint64_t dirty;
@@ -37,31 +36,26 @@ layout(push_constant, scalar) uniform Push {
     uint max_levels;       // what the storage holds (the lists' sizes)
 } pc;
 
-void write_args(uint slot, uint threads) {
-    uint groups = (threads + 63u) / 64u;
-    uint gx = min(groups, pc.max_groups_x);
-    UintRef(pc.args).v[3u * slot] = gx;
-    UintRef(pc.args).v[3u * slot + 1u] = gx == 0u ? 1u : (groups + gx - 1u) / gx;
-    UintRef(pc.args).v[3u * slot + 2u] = 1u;
-}
+void write_args(uint slot, uint threads) { lgh_write_args(UintRef(pc.args), slot, threads, pc.max_groups_x); }
 
 void main() {
     UintRef class_len = UintRef(pc.class_len);
     if (MODE == 1u) {
         uint first = 0u;
         for (uint k = 0u; k < 8u; ++k) {
-            class_len.v[8u + k] = first;
-            class_len.v[16u + k] = 0u;
+            class_len.v[k_class_first_word + k] = first;
+            class_len.v[k_class_cursor_word + k] = 0u;
             first += class_len.v[k];
         }
         return;
     }
     if (MODE == 2u) {
         uint t = linear_invocation_index();
-        if (t >= class_len.v[24]) return;
+        if (t >= class_len.v[k_touched_word]) return;
         uint ci = UintRef(pc.touched).v[t];
         uint cls = lgh_cell_class(lgh_cell1_of(ci));
-        UintRef(pc.class_cells).v[class_len.v[8u + cls] + atomicAdd(class_len.v[16u + cls], 1u)] = ci;
+        UintRef(pc.class_cells).v[class_len.v[k_class_first_word + cls] + atomicAdd(class_len.v[k_class_cursor_word + cls], 1u)] =
+            ci;
         return;
     }
     if (MODE == 3u) {
@@ -70,7 +64,7 @@ void main() {
     }
     if (MODE == 4u) {
         for (uint l = 2u; l <= k_lgh_max_levels; ++l) {
-            uint listed = l <= hdr.levels ? 8u * class_len.v[25u + l - 2u] : 0u;
+            uint listed = l <= hdr.levels ? 8u * class_len.v[k_marked_word + l - 2u] : 0u;
             uint stored = l <= hdr.levels && listed != 0u ? hdr.level[l - 1u].count : 0u;
             write_args(2u * (l - 2u), listed <= stored ? listed : 0u);
             write_args(2u * (l - 2u) + 1u, listed <= stored ? 0u : stored);
@@ -82,8 +76,7 @@ void main() {
     Vpl v = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, e);
     if (!lgh_vpl_valid(v.position, v.flux)) return;
     if (pc.paired != 0u) {   // a pair that did not change adds nothing
-        uint k = e < pc.n_removed ? e : e - pc.n_removed;
-        Vpl w = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, e < pc.n_removed ? pc.n_removed + k : k);
+        Vpl w = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, lgh_partner_entry(e, pc.n_removed));
         if (lgh_vpl_valid(w.position, w.flux) && v.position == w.position && v.flux == w.flux && v.normal == w.normal)
             return;
     }
@@ -94,13 +87,13 @@ void main() {
     UintRef(pc.next).v[e] = before;
     if (before != 0u) return;
     atomicAdd(class_len.v[lgh_cell_class(c)], 1u);
-    UintRef(pc.touched).v[atomicAdd(class_len.v[24], 1u)] = ci;
+    UintRef(pc.touched).v[atomicAdd(class_len.v[k_touched_word], 1u)] = ci;
     // Level-l cells nest: the level-l cell of a point is its level-1 cell >> (l - 1), clamping included.
     for (uint l = 2u; l <= hdr.levels; ++l) {
         uvec3 cl = c >> (l - 1u);
         if (!lgh_dirty_mark(pc.dirty, l, cl)) continue;
         uint r = hdr.level[l - 1u].res - 1u;
-        uint k = atomicAdd(class_len.v[25u + l - 2u], 1u);
+        uint k = atomicAdd(class_len.v[k_marked_word + l - 2u], 1u);
         UintRef(pc.dirty_cells).v[lgh_dirty_list_first(pc.capacity, pc.max_levels, l) + k] = cl.x + r * (cl.y + r * cl.z);
     }
 }

@@ -9,7 +9,7 @@
 //           fixed-point sums are exact and order-independent, so the result is bit for bit the sum a fresh build
 //           gathers. A corner no longer in the layout is left out (its cells lost all their VPLs, so its old sums
 //           were exactly the removed VPLs' contributions).
-//   MODE 1  entry e resets its cell's list head to 0 (the heads stay 0 between updates).
+//   MODE 1  touched cell t's list head reset to 0 (the heads stay 0 between updates).
 // Fixed point only.
 layout(local_size_x = 64) in;
 #define LGH_FIXED 1
@@ -26,26 +26,22 @@ layout(push_constant, scalar) uniform Push {
     uint64_t sums;
     uint64_t heads;
     uint64_t next;
-    uint64_t class_len;    // lgh/update_group.comp: cells per class, then each class's first entry
+    uint64_t class_len;    // the counters (lgh/update_links.glsl)
     uint64_t class_cells;
+    uint64_t touched;
     uint n_removed;
-    uint capacity;         // entries: n_removed + n_added
     uint cls;
 } pc;
 
 void main() {
     uint t = linear_invocation_index();
     if (MODE == 1u) {
-        if (t >= pc.capacity) return;
-        Vpl v = lgh_changed_vpl(pc.removed, pc.added, pc.n_removed, t);
-        if (!lgh_vpl_valid(v.position, v.flux)) return;
-        vec3 f;
-        UintRef(pc.heads).v[lgh_cell1_index(lgh_locate(v.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, f))] = 0u;
+        if (t < UintRef(pc.class_len).v[k_touched_word]) UintRef(pc.heads).v[UintRef(pc.touched).v[t]] = 0u;
         return;
     }
     uint slot = t >> 3u;
     if (slot >= UintRef(pc.class_len).v[pc.cls]) return;
-    uint ci = UintRef(pc.class_cells).v[UintRef(pc.class_len).v[8u + pc.cls] + slot];
+    uint ci = UintRef(pc.class_cells).v[UintRef(pc.class_len).v[k_class_first_word + pc.cls] + slot];
     uvec3 c = lgh_cell1_of(ci);
     uint o = t & 7u;
     uvec3 ob = uvec3(o & 1u, (o >> 1u) & 1u, o >> 2u);

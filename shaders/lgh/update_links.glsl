@@ -7,6 +7,14 @@
 #ifndef LGH_UPDATE_LINKS_GLSL
 #define LGH_UPDATE_LINKS_GLSL
 
+// The grouping's counters (uint words; render/lgh/update.cpp sizes them): cells per class [0, 8), each class's
+// first entry in the class lists [8, 16), the classes' cursors [16, 24), the touched cells [24], the marked cells
+// of levels 2..10 [25, 34).
+const uint k_class_first_word = 8u;
+const uint k_class_cursor_word = 16u;
+const uint k_touched_word = 24u;
+const uint k_marked_word = 25u;
+
 // Level-1 cell c as an index into the dense per-cell arrays (x fastest), and back.
 uint lgh_cell1_index(uvec3 c) {
     uint r = hdr.level[0].res - 1u;
@@ -25,4 +33,7 @@ Vpl lgh_changed_vpl(uint64_t removed, uint64_t added, uint n_removed, uint e) {
     else v = VplRef(added).v[e - n_removed];
     return v;
 }
+
+// Paired changes (added[k] replaces removed[k]): the other entry of entry e's pair.
+uint lgh_partner_entry(uint e, uint n_removed) { return e < n_removed ? e + n_removed : e - n_removed; }
 #endif
