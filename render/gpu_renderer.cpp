@@ -593,7 +593,7 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
     if (f.lgh) {
         m.lgh_storage.end_frame(g, f.lgh->rebuilt);
         if (f.update_mode && (f.lgh->rebuilt || f.lgh->updated)) m.lgh_update_state.end_frame(g);
-        if (f.lgh->updated) m.lgh_update_state.swap_sums_with(m.lgh_storage);
+        if (f.lgh->updated) m.lgh_update_state.swap_slots_with(m.lgh_storage);
         GL_TRY_ASSIGN(const shared::LghHeader hdr, m.lgh_storage.read_header(m.ctx));
         if (f.lgh->updated) {
             // A void update (a VPL left the root cell, the grid's level count or exponents no longer fit, or the
@@ -621,9 +621,10 @@ rt::Result<FrameOutputs> render_once(GpuRenderer::Impl& m, const FrameSnapshot& 
         const uint64_t bytes = m.lgh_storage.bytes();
         // Read before fit(): a refit reallocates the storage and its contents are gone.
         if (request.want("lgh") && !hdr.overflow) {
+            // As a build lays them out (after an update too: its lights are by slot, render/lgh/storage.h).
             GL_TRY_ASSIGN(const std::vector<shared::GridLight> lights, m.lgh_storage.read_lights(m.ctx, hdr));
             out.buffers["lgh.lights"] = stage_buffer_of(lights);
-            out.buffers["lgh.header"] = stage_buffer_of_value(hdr);
+            out.buffers["lgh.header"] = stage_buffer_of_value(m.lgh_storage.build_light_ranges(hdr, lights));
         }
         if (f.lgh->rebuilt && f.update_mode) {
             // Room for the vertices updates add: 1.5 x what the build needed (fit() would leave 10 %); a refit

@@ -133,8 +133,7 @@ void record_scatter_all(Recorder& r, const Pipelines& pl, const Plan& plan, VkDe
 void record_compact(Recorder& r, const Pipelines& pl, const Plan& plan, VkDeviceAddress scratch, VkBuffer args_buffer,
                     VkDeviceAddress keys, VkDeviceAddress sums, VkDeviceAddress lights);
 
-// The pass `name` that writes the grid lights of every stored vertex (the build's lgh-compact, the update's
-// lgh-update-compact): record_compact over h's keys and sums into h's lights, the scan flags at plan.scratch's
+// The pass `name` that writes the grid lights of every stored vertex (the build's lgh-compact): record_compact over h's keys and sums into h's lights, the scan flags at plan.scratch's
 // offsets of `scratch`, the dispatch from `args`. Returns h with the pass's versions.
 LghHandles add_compact_pass(graph::FrameGraph& g, const std::string& name, vk::Context& ctx, const Pipelines& pl,
                             const Plan& plan, VkBuffer header, LghHandles h, graph::BufferHandle scratch,

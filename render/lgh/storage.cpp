@@ -12,10 +12,12 @@
 namespace render::lgh {
 namespace {
 
-constexpr const char* k_names[6] = {"lgh.header", "lgh.bits", "lgh.ranks", "lgh.keys", "lgh.sums", "lgh.lights"};
+constexpr int k_buffers = 7;
+constexpr const char* k_names[k_buffers] = {"lgh.header", "lgh.bits", "lgh.ranks", "lgh.keys",
+                                            "lgh.sums",   "lgh.lights", "lgh.slots"};
 
-// The six buffers of a storage of `capacity` (header, bits, ranks, keys, sums, lights), named with `prefix`.
-rt::Result<std::array<vk::BufferDesc, 6>> buffer_descs(LghCapacity capacity, const std::string& prefix) {
+// The buffers of a storage of `capacity` (header, bits, ranks, keys, sums, lights, slots), named with `prefix`.
+rt::Result<std::array<vk::BufferDesc, k_buffers>> buffer_descs(LghCapacity capacity, const std::string& prefix) {
     if (capacity.max_levels < 1 || capacity.max_levels > shared::k_lgh_max_levels)
         return rt::Error{rt::str("LGH storage: ", capacity.max_levels, " levels (1..", shared::k_lgh_max_levels, ")")};
     const BitmapLayout b = bitmap_layout(capacity.max_levels);
@@ -23,10 +25,12 @@ rt::Result<std::array<vk::BufferDesc, 6>> buffer_descs(LghCapacity capacity, con
     const uint64_t sums_bytes = v * sums_bytes_per_vertex(capacity.accumulation);
     if (sums_bytes > (uint64_t(1) << 31))
         return rt::Error{rt::str("LGH storage: ", v, " vertices need ", sums_bytes, " bytes of raw sums (over 2 GiB)")};
-    const VkDeviceSize sizes[6] = {sizeof(shared::LghHeader), (uint64_t(b.total_words) + 1) * 4,
-                                   (uint64_t(b.total_words) + 1) * 4, v * 4, sums_bytes, v * sizeof(shared::GridLight)};
-    std::array<vk::BufferDesc, 6> d;
-    for (int i = 0; i < 6; ++i)
+    const VkDeviceSize sizes[k_buffers] = {sizeof(shared::LghHeader),         (uint64_t(b.total_words) + 1) * 4,
+                                           (uint64_t(b.total_words) + 1) * 4, v * 4,
+                                           sums_bytes,                        v * sizeof(shared::GridLight),
+                                           v * 4};
+    std::array<vk::BufferDesc, k_buffers> d;
+    for (int i = 0; i < k_buffers; ++i)
         d[i] = {std::max<VkDeviceSize>(sizes[i], 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
                 prefix + k_names[i]};
     // The build's read-only shaders read the header as a uniform buffer (shaders/lgh/common.glsl).
@@ -44,7 +48,7 @@ rt::Result<LghStorage> LghStorage::create(vk::Context& ctx, const LghCapacity& c
 
 uint64_t LghStorage::memory_bytes() const {
     return header_.memory_bytes() + bits_.memory_bytes() + ranks_.memory_bytes() + keys_.memory_bytes() +
-           sums_.memory_bytes() + lights_.memory_bytes();
+           sums_.memory_bytes() + lights_.memory_bytes() + slots_.memory_bytes();
 }
 
 rt::Result<uint64_t> LghStorage::memory_bytes_after(vk::Context& ctx, const LghCapacity& capacity) const {
@@ -63,8 +67,8 @@ rt::Status LghStorage::reserve(vk::Context& ctx, const LghCapacity& capacity) {
     GL_TRY_ASSIGN(const auto descs, buffer_descs(capacity, prefix_));
     capacity_ = capacity;
     capacity_.vertices = std::max(capacity_.vertices, 1u);
-    vk::Buffer* bufs[6] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_};
-    for (int i = 0; i < 6; ++i) {
+    vk::Buffer* bufs[k_buffers] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_, &slots_};
+    for (int i = 0; i < k_buffers; ++i) {
         GL_TRY_ASSIGN(*bufs[i], vk::Buffer::create(ctx, descs[i]));
     }
     // A header with no levels until the first build, so an import before it reads as empty.
@@ -72,6 +76,7 @@ rt::Status LghStorage::reserve(vk::Context& ctx, const LghCapacity& capacity) {
     GL_TRY(vk::upload(ctx, header_, &h, sizeof(h)));
     for (auto& st : states_) st = {};
     built_ = false;
+    by_slot_ = false;
     return {};
 }
 
@@ -80,16 +85,17 @@ uint64_t lgh_storage_bytes(const LghCapacity& capacity) {
     const uint64_t v = std::max(capacity.vertices, 1u);
     auto sz = [](uint64_t x) { return std::max<uint64_t>(x, 16); };
     return sz(sizeof(shared::LghHeader)) + 2 * sz((uint64_t(b.total_words) + 1) * 4) + sz(v * 4) +
-           sz(v * sums_bytes_per_vertex(capacity.accumulation)) + sz(v * sizeof(shared::GridLight));
+           sz(v * sums_bytes_per_vertex(capacity.accumulation)) + sz(v * sizeof(shared::GridLight)) + sz(v * 4);
 }
 
 uint64_t LghStorage::bytes() const {
-    return header_.size() + bits_.size() + ranks_.size() + keys_.size() + sums_.size() + lights_.size();
+    return header_.size() + bits_.size() + ranks_.size() + keys_.size() + sums_.size() + lights_.size() +
+           slots_.size();
 }
 
 LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
-    const vk::Buffer* bufs[6] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_};
-    for (int i = 0; i < 6; ++i) {
+    const vk::Buffer* bufs[k_buffers] = {&header_, &bits_, &ranks_, &keys_, &sums_, &lights_, &slots_};
+    for (int i = 0; i < k_buffers; ++i) {
         handles_[i] = passes::import_buffer(graph, prefix_ + k_names[i], *bufs[i], states_[i]);
     }
     LghHandles h;
@@ -99,21 +105,26 @@ LghHandles LghStorage::import_into(graph::FrameGraph& graph) {
     h.keys = handles_[3];
     h.sums = handles_[4];
     h.lights = handles_[5];
+    h.slots = handles_[6];
     h.light_capacity = capacity_.vertices;
     return h;
 }
 
 void LghStorage::end_frame(const graph::FrameGraph& graph, bool rebuilt) {
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < k_buffers; ++i) {
         const graph::ResourceState s = graph.final_state(handles_[i]);
         if (s.stage != 0) states_[i] = s;
     }
-    if (rebuilt) built_ = true;
+    if (rebuilt) {
+        built_ = true;
+        by_slot_ = false;
+    }
 }
 
-void LghStorage::swap_sums(vk::Buffer& other, graph::ResourceState& other_state) {
-    std::swap(sums_, other);
-    std::swap(states_[4], other_state);
+void LghStorage::swap_slots(vk::Buffer& other, graph::ResourceState& other_state) {
+    std::swap(slots_, other);
+    std::swap(states_[6], other_state);
+    by_slot_ = true;
 }
 
 rt::Result<shared::LghHeader> LghStorage::read_header(vk::Context& ctx) const {
@@ -122,25 +133,84 @@ rt::Result<shared::LghHeader> LghStorage::read_header(vk::Context& ctx) const {
     return h;
 }
 
+rt::Result<std::vector<uint32_t>> LghStorage::read_slots(vk::Context& ctx, const shared::LghHeader& h) const {
+    const uint32_t n = std::min(h.vertices, capacity_.vertices);
+    if (!by_slot_) {
+        std::vector<uint32_t> identity(n);
+        for (uint32_t i = 0; i < n; ++i) identity[i] = i;
+        return identity;
+    }
+    return vk::download_vector<uint32_t>(ctx, slots_, n);
+}
+
+rt::Result<std::vector<shared::GridLight>> LghStorage::read_instance_lights(vk::Context& ctx,
+                                                                           const shared::LghHeader& h) const {
+    return vk::download_vector<shared::GridLight>(ctx, lights_, std::min(h.lights, capacity_.vertices));
+}
+
 rt::Result<std::vector<shared::GridLight>> LghStorage::read_lights(vk::Context& ctx, const shared::LghHeader& h) const {
-    const uint32_t n = std::min(h.lights, capacity_.vertices);
-    return vk::download_vector<shared::GridLight>(ctx, lights_, n);
+    GL_TRY_ASSIGN(std::vector<shared::GridLight> raw, read_instance_lights(ctx, h));
+    if (!by_slot_) return raw;
+    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, read_slots(ctx, h));
+    // Vertex i's light is at its slot; in storage order (level by level) the emitting ones are what a build compacts.
+    std::vector<shared::GridLight> out;
+    for (uint32_t i = 0; i < slots.size(); ++i) {
+        if (slots[i] >= raw.size())
+            return rt::Error{rt::str("LGH storage: vertex ", i, " has slot ", slots[i], " of ", raw.size(), " lights")};
+        shared::GridLight g = raw[slots[i]];
+        if (!shared::lgh_light_emits(g)) continue;
+        g.vertex = i;
+        out.push_back(g);
+    }
+    return out;
+}
+
+shared::LghHeader LghStorage::build_light_ranges(shared::LghHeader h, const std::vector<shared::GridLight>& lights) const {
+    if (!by_slot_) return h;
+    uint32_t at = 0;
+    for (uint32_t l = 1; l <= shared::k_lgh_max_levels; ++l) {
+        shared::LghLevel& lv = h.level[l - 1];
+        lv.light_first = at;
+        while (at < lights.size() && lights[at].level == l) ++at;
+        lv.light_count = l <= h.levels ? at - lv.light_first : 0;
+        if (l > h.levels) lv.light_first = 0;
+    }
+    h.lights = uint32_t(lights.size());
+    return h;
 }
 
 rt::Result<std::vector<uint32_t>> LghStorage::read_keys(vk::Context& ctx, const shared::LghHeader& h) const {
     return vk::download_vector<uint32_t>(ctx, keys_, std::min(h.vertices, capacity_.vertices));
 }
 
+namespace {
+// The sums of the vertices in storage order (at their slots after an update).
+template <class T>
+rt::Result<std::vector<T>> read_by_slot(vk::Context& ctx, const vk::Buffer& sums, const std::vector<uint32_t>& slots,
+                                        bool by_slot, uint32_t capacity) {
+    if (!by_slot) return vk::download_vector<T>(ctx, sums, slots.size());
+    GL_TRY_ASSIGN(const std::vector<T> all, vk::download_vector<T>(ctx, sums, capacity));
+    std::vector<T> out(slots.size());
+    for (size_t i = 0; i < slots.size(); ++i) {
+        if (slots[i] >= all.size()) return rt::Error{rt::str("LGH storage: vertex ", i, " has slot ", slots[i])};
+        out[i] = all[slots[i]];
+    }
+    return out;
+}
+}  // namespace
+
 rt::Result<std::vector<shared::LghSums>> LghStorage::read_sums(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::float32)
         return rt::Error{"LGH storage: read_sums() of a fixed-point hierarchy (use read_fixed)"};
-    return vk::download_vector<shared::LghSums>(ctx, sums_, std::min(h.vertices, capacity_.vertices));
+    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, read_slots(ctx, h));
+    return read_by_slot<shared::LghSums>(ctx, sums_, slots, by_slot_, capacity_.vertices);
 }
 
 rt::Result<std::vector<shared::LghFixed>> LghStorage::read_fixed(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::fixed64)
         return rt::Error{"LGH storage: read_fixed() of a float hierarchy (use read_sums)"};
-    return vk::download_vector<shared::LghFixed>(ctx, sums_, std::min(h.vertices, capacity_.vertices));
+    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, read_slots(ctx, h));
+    return read_by_slot<shared::LghFixed>(ctx, sums_, slots, by_slot_, capacity_.vertices);
 }
 
 rt::Result<bool> LghStorage::fit(vk::Context& ctx, const shared::LghHeader& h) {

@@ -1,6 +1,7 @@
 #include "render/lgh/update.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include "render/lgh/gpu_steps.h"
 #include "render/lgh/runner.h"
@@ -22,6 +23,12 @@ constexpr uint64_t k_class_words = 25 + 9;
 constexpr uint64_t k_dirty_len_word = 25;
 // lgh-update-gather's indirect arguments: per level 2..10, by marked cells and by stored vertices.
 constexpr uint32_t k_gather_args = 2 * 9;
+// The status buffer (shaders/lgh/update_status.glsl): flags and 3 words cleared by each update, then the slots
+// handed out and the free slots listed.
+constexpr uint64_t k_status_cleared_bytes = 16;
+constexpr uint64_t k_status_slots_used_offset = 16;
+constexpr uint64_t k_status_free_offset = 20;
+constexpr uint64_t k_status_bytes = 32;
 
 struct CellsPush {
     uint64_t removed, added, counts, bits, state;
@@ -31,26 +38,34 @@ struct CellsPush {
     uint64_t count_word;
     uint32_t count_capacity;
 };
-struct MovePush {
-    uint64_t old_header, old_bits, old_ranks, keys, old_sums, sums;
+struct SlotsPush {
+    uint64_t old_header, old_bits, old_ranks, old_slots, bits, ranks, keys, slots, sums, lights, status, free_slots;
+    uint32_t capacity, first;
+};
+struct LightRangesPush {
+    uint64_t status;
+    uint32_t capacity;
+};
+struct LightsPush {
+    uint64_t keys, slots, sums, lights;
 };
 struct GroupPush {
     uint64_t removed, added, heads, next, class_len, touched, class_cells, dirty, dirty_cells, args;
     uint32_t n_removed, n_added, paired, capacity, max_groups_x, max_levels;
 };
 struct Level1Push {
-    uint64_t removed, added, bits, ranks, sums, heads, next, class_len, class_cells, touched;
+    uint64_t removed, added, bits, ranks, sums, slots, lights, heads, next, class_len, class_cells, touched;
     uint32_t n_removed, cls;
 };
 struct GatherDirtyPush {
-    uint64_t bits, ranks, keys, sums, dirty, dirty_len, dirty_cells;
+    uint64_t bits, ranks, keys, sums, slots, lights, dirty, dirty_len, dirty_cells;
     uint32_t capacity, max_levels, level;
 };
 
 struct UpdatePipelines {
     const vk::Pipeline* cells[4];
     const vk::Pipeline *group[5], *level1[2], *gather[2];   // gather[1]: by marked cells
-    const vk::Pipeline* move;
+    const vk::Pipeline *slots[2], *light_ranges, *lights;
 };
 
 // The pipelines of `shader` with spec constant 0 = 0..n-1.
@@ -69,17 +84,18 @@ rt::Result<UpdatePipelines> fetch_update_pipelines(passes::PipelineCache& c) {
     GL_TRY(fetch_modes(c, "lgh/update_group.comp", 5, p.group));
     GL_TRY(fetch_modes(c, "lgh/update_level1.comp", 2, p.level1));
     GL_TRY(fetch_modes(c, "lgh/update_gather.comp", 2, p.gather));
-    GL_TRY_ASSIGN(p.move, c.compute("lgh/update_move.comp"));
+    GL_TRY(fetch_modes(c, "lgh/update_slots.comp", 2, p.slots));
+    GL_TRY_ASSIGN(p.light_ranges, c.compute("lgh/update_light_ranges.comp"));
+    GL_TRY_ASSIGN(p.lights, c.compute("lgh/update_lights.comp"));
     return p;
 }
 
 // The update's transient scratch: the old header, bitmap and ranks (copied before the cells change), the
 // dirty-cell bitmaps of levels 2..L, the changed VPLs' links and class lists (shaders/lgh/update_links.glsl; the
-// class lengths right after the dirty bitmaps, so one fill clears both), the compaction's flags and the scans'
-// partials.
+// class lengths right after the dirty bitmaps, so one fill clears both) and the bitmap scan's partials.
 struct UpdateScratch {
     uint64_t old_header = 0, old_bits = 0, old_ranks = 0, dirty = 0, dirty_bytes = 0, class_len = 0, next = 0,
-             touched = 0, class_cells = 0, dirty_cells = 0, flags = 0, flags_scan = 0, bits_scan = 0, total = 0;
+             touched = 0, class_cells = 0, dirty_cells = 0, bits_scan = 0, total = 0;
 };
 UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     UpdateScratch s;
@@ -89,7 +105,7 @@ UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
         o += align256(std::max<uint64_t>(bytes, 4));
         return at;
     };
-    const uint64_t v = plan.vertices, words = uint64_t(plan.bitmap.total_words) + 1;
+    const uint64_t words = uint64_t(plan.bitmap.total_words) + 1;
     uint64_t dirty_bits = 0;   // cells of levels 2..L (of the most levels the storage holds)
     uint64_t dirty_listed = 0;  // their lists: at most one entry per changed VPL (shared lgh_dirty_list_first)
     for (uint32_t l = 2; l <= plan.max_levels; ++l) {
@@ -107,8 +123,6 @@ UpdateScratch update_scratch(const Plan& plan, uint32_t changed) {
     s.touched = take(uint64_t(changed) * 4);
     s.class_cells = take(uint64_t(changed) * 4);
     s.dirty_cells = take(dirty_listed * 4);
-    s.flags = take((v + 1) * 4);
-    s.flags_scan = take(scan_scratch_bytes(v + 1));
     s.bits_scan = take(scan_scratch_bytes(words));
     s.total = o;
     return s;
@@ -146,11 +160,14 @@ void LghUpdateState::set_grid(const shared::LghHeader& built) {
 }
 
 rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity) {
-    const uint64_t sums = std::max<uint64_t>(capacity.vertices, 1) * sums_bytes_per_vertex(Accumulation::fixed64);
-    if (!spare_ || spare_.size() != sums) {
-        GL_TRY_ASSIGN(spare_, vk::Buffer::create(ctx, {sums, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
-                                                       "lgh.update.sums"}));
-        spare_state_ = {};
+    // As large as the storage's slots buffer (LghStorage: at least 16 B).
+    const uint64_t slots = std::max<uint64_t>(uint64_t(std::max(capacity.vertices, 1u)) * 4, 16);
+    if (!spare_ || spare_.size() != slots) {
+        GL_TRY_ASSIGN(spare_, vk::Buffer::create(ctx, {slots, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                       "lgh.update.slots"}));
+        GL_TRY_ASSIGN(free_, vk::Buffer::create(ctx, {slots, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+                                                      "lgh.update.free"}));
+        spare_state_ = free_state_ = {};
     }
     if (counts_ && max_levels_ == capacity.max_levels) return {};
     const uint64_t bytes = dense_cells(capacity.max_levels) * 4;
@@ -161,7 +178,7 @@ rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity
                                                     "lgh.update.counts"}));
     GL_TRY_ASSIGN(heads_, vk::Buffer::create(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
                                                    "lgh.update.heads"}));
-    GL_TRY_ASSIGN(status_, vk::Buffer::create(ctx, {16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
+    GL_TRY_ASSIGN(status_, vk::Buffer::create(ctx, {k_status_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::gpu,
                                                     "lgh.update.status"}));
     max_levels_ = capacity.max_levels;
     states_[0] = states_[1] = states_[2] = {};
@@ -169,28 +186,29 @@ rt::Status LghUpdateState::reserve(vk::Context& ctx, const LghCapacity& capacity
 }
 
 LghUpdateState::Handles LghUpdateState::import_into(graph::FrameGraph& graph, bool with_spare) {
-    const vk::Buffer* bufs[4] = {&counts_, &heads_, &status_, &spare_};
-    const char* names[4] = {"lgh.update.counts", "lgh.update.heads", "lgh.update.status", "lgh.update.sums"};
-    graph::ResourceState* states[4] = {&states_[0], &states_[1], &states_[2], &spare_state_};
-    BufferHandle* out[4] = {&handles_.counts, &handles_.heads, &handles_.status, &handles_.spare};
+    const vk::Buffer* bufs[5] = {&counts_, &heads_, &status_, &spare_, &free_};
+    const char* names[5] = {"lgh.update.counts", "lgh.update.heads", "lgh.update.status", "lgh.update.slots",
+                            "lgh.update.free"};
+    graph::ResourceState* states[5] = {&states_[0], &states_[1], &states_[2], &spare_state_, &free_state_};
+    BufferHandle* out[5] = {&handles_.counts, &handles_.heads, &handles_.status, &handles_.spare, &handles_.free};
     handles_ = {};
-    for (int i = 0; i < (with_spare ? 4 : 3); ++i) {
+    for (int i = 0; i < (with_spare ? 5 : 3); ++i) {
         *out[i] = passes::import_buffer(graph, names[i], *bufs[i], *states[i]);
     }
     return handles_;
 }
 
 void LghUpdateState::end_frame(const graph::FrameGraph& graph) {
-    const BufferHandle hs[4] = {handles_.counts, handles_.heads, handles_.status, handles_.spare};
-    graph::ResourceState* states[4] = {&states_[0], &states_[1], &states_[2], &spare_state_};
-    for (int i = 0; i < 4; ++i) {
+    const BufferHandle hs[5] = {handles_.counts, handles_.heads, handles_.status, handles_.spare, handles_.free};
+    graph::ResourceState* states[5] = {&states_[0], &states_[1], &states_[2], &spare_state_, &free_state_};
+    for (int i = 0; i < 5; ++i) {
         if (!hs[i].valid()) continue;
         const graph::ResourceState s = graph.final_state(hs[i]);
         if (s.stage != 0) *states[i] = s;
     }
 }
 
-void LghUpdateState::swap_sums_with(LghStorage& storage) { storage.swap_sums(spare_, spare_state_); }
+void LghUpdateState::swap_slots_with(LghStorage& storage) { storage.swap_slots(spare_, spare_state_); }
 
 rt::Result<uint32_t> LghUpdateState::read_status(vk::Context& ctx) const {
     uint32_t s = 0;
@@ -254,12 +272,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     const LghCapacity cap = storage.capacity();
     const Plan plan = make_plan(cap, params, cap.vpls, env.ctx.info().limits.maxComputeWorkGroupCount[0], max_bins);
     const UpdateScratch us = update_scratch(plan, uint32_t(changed));
-    // The compaction's scan flags in the update's scratch.
-    Plan compact_plan = plan;
-    compact_plan.scratch.flags = us.flags;
-    compact_plan.scratch.flags_scan = us.flags_scan;
-
-    if (state.spare_bytes() != storage.sums().size())
+    if (state.spare_bytes() != storage.slots().size())
         return rt::Error{"lgh update: the update state is not reserved for the storage's capacity"};
     LghHandles h = storage.import_into(g);
     h.rebuilt = false;
@@ -272,6 +285,8 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
     const uint64_t words_bytes = (uint64_t(plan.bitmap.total_words) + 1) * 4;
     const uint32_t n_changed = uint32_t(changed);
     const uint32_t max_groups_x = plan.max_groups_x;
+    // The first update since a build: the old layout is the build's (vertex i at slot i, the lights compacted).
+    const bool first = !storage.by_slot();
 
     // Changed-VPL addresses (0 for an empty span: the shaders then read none).
     auto change_address = [](Recorder& r, graph::PassContext& pc, BufferHandle b, const LghChange& c) -> uint64_t {
@@ -305,7 +320,12 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.copy(pc.buffer(d.header), 0, scratch, us.old_header, sizeof(shared::LghHeader));
             r.copy(pc.buffer(d.bits), 0, scratch, us.old_bits, words_bytes);
             r.copy(pc.buffer(d.ranks), 0, scratch, us.old_ranks, words_bytes);
-            r.fill(pc.buffer(d.status), 0, 16, 0);
+            r.fill(pc.buffer(d.status), 0, k_status_cleared_bytes, 0);
+            if (first) {   // the build's vertices hold slots 0..vertices-1, none is free
+                r.copy(pc.buffer(d.header), offsetof(shared::LghHeader, vertices), pc.buffer(d.status),
+                       k_status_slots_used_offset, 4);
+                r.fill(pc.buffer(d.status), k_status_free_offset, 4, 0);
+            }
             r.fill(scratch, us.dirty, us.dirty_bytes + k_class_words * 4, 0);   // the dirty bitmaps, the class counters
             r.barrier();
             const BufferHandle added = d.added.valid() ? d.added : d.removed;
@@ -340,7 +360,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-layout
     struct LayoutData {
-        BufferHandle header, bits, ranks, keys, old_sums, sums, scratch, args;
+        BufferHandle header, bits, ranks, keys, scratch, args;
     };
     const LayoutData& ld = g.add_pass<LayoutData>(
         "lgh-update-layout",
@@ -349,8 +369,6 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.bits = b.write(h.bits, Access::storage_read_write_compute);
             d.ranks = b.write(h.ranks, Access::storage_read_write_compute);
             d.keys = b.write(h.keys, Access::storage_read_write_compute);
-            d.old_sums = b.read(h.sums, Access::storage_read_compute);
-            d.sums = b.write(sh.spare, Access::storage_write_compute);
             d.scratch = b.write(scratch, Access::storage_read_write_compute);
             d.args = b.write(b.create_buffer("lgh.update.args", {k_args_bytes}), Access::storage_write_compute);
         },
@@ -360,21 +378,63 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             record_vertex_layout(r, pl, plan, sa + us.bits_scan, r.address(pc.buffer(d.args)), r.address(pc.buffer(d.bits)),
                                  r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)),
                                  KeptLayout{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks});
-            r.use(up.move, MovePush{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks, r.address(pc.buffer(d.keys)),
-                                    r.address(pc.buffer(d.old_sums)), r.address(pc.buffer(d.sums))});
-            r.indirect(pc.buffer(d.args), k_args_all_vertices);
         });
     h.header = ld.header;
     h.bits = ld.bits;
     h.ranks = ld.ranks;
     h.keys = ld.keys;
-    h.sums = ld.sums;   // the second buffer from here on
     scratch = ld.scratch;
-    BufferHandle args = ld.args;
+    const BufferHandle args = ld.args;
+
+    // --- lgh-update-slots
+    struct SlotsData {
+        BufferHandle header, bits, ranks, keys, old_slots, slots, free, sums, lights, status, scratch, args;
+    };
+    const SlotsData& sd = g.add_pass<SlotsData>(
+        "lgh-update-slots",
+        [&](graph::Builder& b, SlotsData& d) {
+            d.header = b.write(h.header, Access::storage_read_write_compute);   // the light ranges
+            d.bits = b.read(h.bits, Access::storage_read_compute);
+            d.ranks = b.read(h.ranks, Access::storage_read_compute);
+            d.keys = b.read(h.keys, Access::storage_read_compute);
+            if (!first) d.old_slots = b.read(h.slots, Access::storage_read_compute);
+            d.slots = b.write(sh.spare, Access::storage_write_compute);
+            d.free = b.write(sh.free, Access::storage_read_write_compute);
+            d.sums = b.write(h.sums, Access::storage_write_compute);       // a new vertex's slot cleared
+            d.lights = b.write(h.lights, Access::storage_write_compute);   // a vanished vertex's slot emptied
+            d.status = b.write(status, Access::storage_read_write_compute);
+            d.scratch = b.read(scratch, Access::storage_read_compute);
+            d.args = b.read(args, Access::indirect);
+        },
+        [=](graph::PassContext& pc, const SlotsData& d) {
+            Recorder r(*ctx, pc.cmd(), header_buf);
+            const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
+            const VkDeviceAddress status_address = r.address(pc.buffer(d.status));
+            const SlotsPush push{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks,
+                                 first ? 0 : r.address(pc.buffer(d.old_slots)), r.address(pc.buffer(d.bits)),
+                                 r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)),
+                                 r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.sums)),
+                                 r.address(pc.buffer(d.lights)), status_address, r.address(pc.buffer(d.free)),
+                                 cap.vertices, first ? 1u : 0u};
+            // The vanished vertices' slots freed (by bitmap word), then the stored vertices' taken.
+            r.use(up.slots[0], push);
+            r.linear(plan.bitmap.total_words - plan.bitmap.cell_words);
+            r.barrier();
+            r.use(up.slots[1], push);
+            r.indirect(pc.buffer(d.args), k_args_all_vertices);
+            r.barrier();
+            r.use(up.light_ranges, LightRangesPush{status_address, cap.vertices});
+            r.groups(1);
+        });
+    h.header = sd.header;
+    h.slots = sd.slots;   // the second buffer from here on
+    h.sums = sd.sums;
+    h.lights = sd.lights;
+    status = sd.status;
 
     // --- lgh-update-level1
     struct Level1Data {
-        BufferHandle removed, added, header, bits, ranks, sums, heads, scratch, args, gather_args;
+        BufferHandle removed, added, header, bits, ranks, sums, slots, lights, heads, scratch, args, gather_args;
     };
     const Level1Data& l1 = g.add_pass<Level1Data>(
         "lgh-update-level1",
@@ -386,6 +446,8 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.bits = b.read(h.bits, Access::storage_read_compute);
             d.ranks = b.read(h.ranks, Access::storage_read_compute);
             d.sums = b.write(h.sums, Access::storage_read_write_compute);
+            d.slots = b.read(h.slots, Access::storage_read_compute);
+            d.lights = b.write(h.lights, Access::storage_write_compute);
             d.heads = b.write(heads, Access::storage_read_write_compute);   // read, then reset to 0
             d.scratch = b.read(scratch, Access::storage_read_compute);
             d.args = b.read(level1_args, Access::indirect);
@@ -405,6 +467,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.groups(1);
             Level1Push push{change_address(r, pc, d.removed, in.removed), change_address(r, pc, added, in.added),
                             r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.sums)),
+                            r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.lights)),
                             r.address(pc.buffer(d.heads)), sa + us.next, sa + us.class_len, sa + us.class_cells,
                             sa + us.touched, in.removed.count, 0};
             for (uint32_t cls = 0; cls < 8; ++cls) {
@@ -417,13 +480,14 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             r.linear(n_changed);   // the touched cells: at most one per changed VPL
         });
     h.sums = l1.sums;
+    h.lights = l1.lights;
     heads = l1.heads;
     const BufferHandle gather_args = l1.gather_args;
 
     // --- lgh-update-gather: levels 2..L in turn, the corners of each level's marked cells (one pass: most levels
     // gather only a few vertices)
     struct GData {
-        BufferHandle header, args, bits, ranks, keys, sums, scratch;
+        BufferHandle header, args, bits, ranks, keys, sums, slots, lights, scratch;
     };
     const GData& gd = g.add_pass<GData>(
         "lgh-update-gather",
@@ -434,6 +498,8 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             d.ranks = b.read(h.ranks, Access::storage_read_compute);
             d.keys = b.read(h.keys, Access::storage_read_compute);
             d.sums = b.write(h.sums, Access::storage_read_write_compute);
+            d.slots = b.read(h.slots, Access::storage_read_compute);
+            d.lights = b.write(h.lights, Access::storage_write_compute);
             d.scratch = b.read(scratch, Access::storage_read_compute);
         },
         [=](graph::PassContext& pc, const GData& d) {
@@ -442,7 +508,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             for (uint32_t l = 2; l <= cap.max_levels; ++l) {
                 const GatherDirtyPush push{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
                                            r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
-                                           sa + us.dirty, sa + us.class_len + k_dirty_len_word * 4,
+                                           r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.lights)), sa + us.dirty, sa + us.class_len + k_dirty_len_word * 4,
                                            sa + us.dirty_cells, n_changed, cap.max_levels, l};
                 for (uint32_t by_list = 0; by_list < 2; ++by_list) {   // one of the two has 0 groups
                     r.use(up.gather[by_list], push);
@@ -452,9 +518,31 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             }
         });
     h.sums = gd.sums;
+    h.lights = gd.lights;
 
-    // --- lgh-update-compact
-    h = add_compact_pass(g, "lgh-update-compact", env.ctx, pl, compact_plan, header_buf, h, scratch, args);
+    // --- lgh-update-lights: after a build only, every vertex's light at its slot
+    if (first) {
+        struct LData {
+            BufferHandle header, args, keys, slots, sums, lights;
+        };
+        const LData& xd = g.add_pass<LData>(
+            "lgh-update-lights",
+            [&](graph::Builder& b, LData& d) {
+                d.header = b.read(h.header, Access::storage_read_compute);
+                d.args = b.read(args, Access::indirect);
+                d.keys = b.read(h.keys, Access::storage_read_compute);
+                d.slots = b.read(h.slots, Access::storage_read_compute);
+                d.sums = b.read(h.sums, Access::storage_read_compute);
+                d.lights = b.write(h.lights, Access::storage_write_compute);
+            },
+            [=](graph::PassContext& pc, const LData& d) {
+                Recorder r(*ctx, pc.cmd(), header_buf);
+                r.use(up.lights, LightsPush{r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.slots)),
+                                            r.address(pc.buffer(d.sums)), r.address(pc.buffer(d.lights))});
+                r.indirect(pc.buffer(d.args), k_args_all_vertices);
+            });
+        h.lights = xd.lights;
+    }
     g.export_resource(h.header);
     g.export_resource(status);
     g.export_resource(counts);
@@ -543,7 +631,7 @@ rt::Result<LghUpdateRun> GpuLghUpdater::update(const vk::Buffer& removed, uint32
         GL_TRY_ASSIGN(graph::ExecuteResult ex, backend_.execute(g));
         storage_.end_frame(g, false);
         state_.end_frame(g);
-        state_.swap_sums_with(storage_);
+        state_.swap_slots_with(storage_);
         run.timings = std::move(ex.timings);
         GL_TRY_ASSIGN(run.header, storage_.read_header(ctx_));
         GL_TRY_ASSIGN(run.status, state_.read_status(ctx_));

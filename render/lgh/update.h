@@ -16,17 +16,27 @@
 //                        >= 2 (dirty-cell bitmaps; shaders/lgh/update_links.glsl)
 //   lgh-update-layout    vertex occupancy, ranks, per-level ranges and keys laid out again from the cell bits
 //                        (the build's dilation and scan, O(bitmap); a bitmap word whose bits and vertex index did
-//                        not change keeps its keys); every vertex of the new layout takes its sums
-//                        from its old index (old bitmap, ranks and header copied aside first: O(bitmap)) into
-//                        the second sums buffer, new ones zero (O(vertices))
+//                        not change keeps its keys)
+//   lgh-update-slots     a vanished vertex's slot (render/lgh/storage.h: where its sums and light are) gets an
+//                        empty light and goes on the free list (by bitmap word); every vertex of the new layout keeps
+//                        its slot or, when new, takes a free one (else the next never handed out) with zero sums
+//                        (written into the second slots buffer: 4 B a vertex); the header's light ranges then cover
+//                        the slots in use
 //   lgh-update-level1    class by class, each touched cell's corners take the sum of its changed VPLs' quantized
-//                        contributions (negated when removed): no atomics, no two threads on one vertex
+//                        contributions (negated when removed): no atomics, no two threads on one vertex; the
+//                        thread of the last class around a corner writes its light
 //   lgh-update-gather    level by level (2..L), the vertices next to a marked cell gathered again from the
-//                        level below (the build's formula): the marked cells' corners, or every vertex of the
-//                        level tested when that is fewer threads
-//   lgh-update-compact   the grid lights of all vertices written again (the build's compaction, O(vertices))
-// Cost: O(changed VPLs) for the deltas, O(stored vertices + bitmap words) for the layout and the compaction;
-// the build's O(VPLs) bounds, sort and level-1 gather are what it saves.
+//                        level below (the build's formula), and their lights written: the marked cells' corners,
+//                        or every vertex of the level tested when that is fewer threads
+//   lgh-update-lights    the first update after a build only: every vertex's light at its slot (the build had
+//                        compacted them), O(vertices) once
+// Cost: O(changed VPLs) for the deltas and the lights, O(bitmap words) for the layout (a uint per stored vertex
+// for its slot); the build's O(VPLs) bounds, sort and level-1 gather and its O(vertices) compaction are what it
+// saves. Nothing is moved: a vertex keeps its slot until it vanishes or the next build. A vanished vertex's slot
+// holds an empty light (the splat's quad pass skips it) until a new vertex takes it from the free-slot list; a slot
+// never handed out is taken only when that list is empty, so the slots handed out never exceed the most vertices
+// stored at once since the build (a storage that cannot hold the new layout overflows as before: rebuilt on the same
+// grid).
 //
 // The status word: k_update_outside_root (an added VPL left the root cube), k_update_unknown_removal (a removed VPL
 // whose cell held none: the removals were not VPLs of the hierarchy), k_update_grid_refused (the valid count calls
@@ -58,21 +68,25 @@ LghCapacity update_capacity(const LghCapacity& cap, uint32_t required_vertices);
 bool update_refit_needed(const LghCapacity& cap, const shared::LghHeader& built);
 
 // The update's persistent buffers beside an LghStorage: the per-cell VPL counts, the per-cell list heads of the
-// changed VPLs (shaders/lgh/update_links.glsl; 0 between updates), the status word and a second raw-sums buffer of the storage's size (the update writes the re-laid-out sums there; swap_sums_with() then
-// exchanges it with the storage's).
+// changed VPLs (shaders/lgh/update_links.glsl; 0 between updates), the status buffer (the flags, the vertex
+// slots handed out and the free ones: shaders/lgh/update_status.glsl), the free-slot list and a second slots
+// buffer of the storage's size (the update writes the new layout's slots there; swap_slots_with() then exchanges it
+// with the storage's).
 class LghUpdateState {
 public:
     // Sized for the storage's capacity: most levels (8^(max_levels - 1) cells) and vertices.
     rt::Status reserve(vk::Context& ctx, const LghCapacity& capacity);
-    uint64_t bytes() const { return counts_.size() + heads_.size() + status_.size() + spare_.size(); }
+    uint64_t bytes() const {
+        return counts_.size() + heads_.size() + status_.size() + spare_.size() + free_.size();
+    }
     uint64_t spare_bytes() const { return spare_.size(); }
     struct Handles {
-        graph::BufferHandle counts, heads, status, spare;
+        graph::BufferHandle counts, heads, status, spare, free;
     };
     Handles import_into(graph::FrameGraph& graph, bool with_spare);
     void end_frame(const graph::FrameGraph& graph);
-    // After an update's frame executed (and end_frame): the storage takes the new sums, this keeps the old buffer.
-    void swap_sums_with(LghStorage& storage);
+    // After an update's frame executed (and end_frame): the storage takes the new slots, this keeps the old buffer.
+    void swap_slots_with(LghStorage& storage);
     // After a frame (waited for).
     rt::Result<uint32_t> read_status(vk::Context& ctx) const;
     rt::Result<std::vector<uint32_t>> read_counts(vk::Context& ctx) const;
@@ -90,9 +104,9 @@ private:
     bool has_grid_ = false;
     uint32_t max_valid_ = 0;
     float max_flux_ = 0.0f;
-    vk::Buffer counts_, heads_, status_, spare_;
+    vk::Buffer counts_, heads_, status_, spare_, free_;
     uint32_t max_levels_ = 0;
-    graph::ResourceState states_[3], spare_state_;
+    graph::ResourceState states_[3], spare_state_, free_state_;
     Handles handles_;
 };
 
@@ -115,9 +129,9 @@ struct LghUpdateInput {
     bool paired = false;
 };
 
-// Adds the update passes (above: lgh-update-cells, -layout, -level1, -gather, -compact) for a storage built with
+// Adds the update passes (above: lgh-update-cells, -layout, -slots, -level1, -gather, and -lights after a build) for a storage built with
 // LghGrid::Mode::update and its state (reserved for the storage's capacity, its grid set: LghUpdateState::set_grid).
-// After the frame: storage.end_frame(graph, false), state.end_frame(graph), state.swap_sums_with(storage). Errors:
+// After the frame: storage.end_frame(graph, false), state.end_frame(graph), state.swap_slots_with(storage). Errors:
 // float sums, a storage not built or not on an update grid, an input buffer handle invalid.
 rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& graph, const LghEnv& env, const LghUpdateInput& input,
                                       LghStorage& storage, LghUpdateState& state, const LghParams& params);

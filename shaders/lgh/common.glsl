@@ -90,5 +90,10 @@ uint lgh_level_bit(uint level, uvec3 v) {
     return lv.word_offset * 32u + lgh_bit_index(v, lv.res, lv.row_words);
 }
 
-// The raw sums live in five regions of `stride` bytes (one vec4 or i64vec4 per vertex each).
+// The level (1-based) of stored vertex i: levels' vertices are stored one level after the other.
+uint lgh_level_of_vertex(uint i) {
+    uint l = 1u;
+    while (l < hdr.levels && i >= hdr.level[l - 1u].first + hdr.level[l - 1u].count) ++l;
+    return l;
+}
 #endif

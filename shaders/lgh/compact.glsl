@@ -22,11 +22,7 @@ void main() {
     UintRef prefix = UintRef(pc.flags);
     uint slot = prefix.v[i];
     if (prefix.v[i + 1u] == slot) return;
-    uint l = 1u;
-    while (l < hdr.levels && i >= hdr.level[l - 1u].first + hdr.level[l - 1u].count) ++l;
-    LghLevel lv = hdr.level[l - 1u];
     uvec3 v = lgh_unpack_vertex(UintRef(pc.keys).v[i]);
-    LghSums s = lgh_acc_to_sums(lgh_load(pc.sums, i));
-    LightRef(pc.lights).v[slot] = lgh_make_light(s, l, v, lv.spacing, hdr.origin, i);
+    LightRef(pc.lights).v[slot] = lgh_light_of(lgh_load(pc.sums, i), lgh_level_of_vertex(i), v, i);
 #endif
 }

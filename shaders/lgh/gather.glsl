@@ -6,7 +6,8 @@
 // bitmaps (lgh/update_dirty.glsl) are gathered, found one of two ways (whichever takes fewer threads: the update
 // dispatches one of them per level): with k_list, thread t takes corner t % 8 of the level's marked cell t / 8
 // (the bitmaps' lists) and of the marked cells around a vertex the first in x-fastest order gathers it; without,
-// thread t takes the level's stored vertex t and gathers it when one of its cells is marked.
+// thread t takes the level's stored vertex t and gathers it when one of its cells is marked. The update's sums are
+// at the vertices' slots (render/lgh/storage.h), and it writes the gathered vertex's light at its slot too.
 layout(local_size_x = 64) in;
 #include "lgh/sums.glsl"
 #ifdef LGH_GATHER_DIRTY
@@ -20,6 +21,8 @@ layout(push_constant, scalar) uniform Push {
     uint64_t keys;
     uint64_t sums;
 #ifdef LGH_GATHER_DIRTY
+    uint64_t slots;
+    uint64_t lights;
     uint64_t dirty;
     uint64_t dirty_len;     // uint per level 2..L: marked cells listed
     uint64_t dirty_cells;   // the lists (lgh_dirty_list_first)
@@ -28,6 +31,12 @@ layout(push_constant, scalar) uniform Push {
 #endif
     uint level;
 } pc;
+
+#ifdef LGH_GATHER_DIRTY
+uint sums_index(uint vi) { return UintRef(pc.slots).v[vi]; }
+#else
+uint sums_index(uint vi) { return vi; }
+#endif
 
 // Vertex v of level pc.level gathered from level pc.level - 1.
 LghAcc gather_vertex(uvec3 v) {
@@ -52,7 +61,7 @@ LghAcc gather_vertex(uvec3 v) {
             uint fi = ranks.v[w] + bitCount(word & ((1u << sh) - 1u)) - hdr.cells;   // rank of x0
             for (int x = x0; x <= x1; ++x) {
                 if ((window & 1u) != 0u) {
-                    if (fi < hdr.vertices) lgh_acc_add(acc, lgh_acc_restrict(lgh_load(pc.sums, fi), ivec3(x - v2.x, ky, kz)));
+                    if (fi < hdr.vertices) lgh_acc_add(acc, lgh_acc_restrict(lgh_load(pc.sums, sums_index(fi)), ivec3(x - v2.x, ky, kz)));
                     ++fi;
                 }
                 window >>= 1u;
@@ -92,5 +101,10 @@ void main() {
         if (!lgh_dirty_vertex(pc.dirty, pc.level, v)) return;
 #endif
     }
-    lgh_store(pc.sums, vi, gather_vertex(v));
+    LghAcc acc = gather_vertex(v);
+    uint at = sums_index(vi);
+    lgh_store(pc.sums, at, acc);
+#ifdef LGH_GATHER_DIRTY
+    LightRef(pc.lights).v[at] = lgh_light_of(acc, pc.level, v, at);
+#endif
 }

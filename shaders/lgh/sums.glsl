@@ -60,6 +60,13 @@ LghSums lgh_acc_to_sums(LghSums s) { return s; }
 // Vertex i of the storage, and entry i of an array of such records (the heavy chunks' partials).
 LghAcc lgh_load(uint64_t base, uint i) { return lgh_load_at(base + uint64_t(i) * k_lgh_sums_bytes); }
 void lgh_store(uint64_t base, uint i, LghAcc a) { lgh_store_at(base + uint64_t(i) * k_lgh_sums_bytes, a); }
+// The grid light of vertex v of `level` with sums a; an empty light (weight 0) when it does not emit. `vertex`:
+// where its sums are (its storage index, or its slot after an update).
+GridLight lgh_light_of(LghAcc a, uint level, uvec3 v, uint vertex) {
+    if (!lgh_acc_emit(a)) return lgh_empty_light(level, vertex);
+    return lgh_make_light(lgh_acc_to_sums(a), level, v, hdr.level[level - 1u].spacing, hdr.origin, vertex);
+}
+
 // Whether vertex i becomes a grid light (lgh_acc_emit), reading only s0 (what the test needs).
 bool lgh_emit_at(uint64_t base, uint i) {
     LghAcc a = lgh_acc_zero();

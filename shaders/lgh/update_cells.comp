@@ -4,14 +4,16 @@
 // others added. The changed VPLs are removed[0..n_removed) then added[0..n_added) (invocation i). Per-cell VPL
 // counts are dense over the level-1 cells (uint per cell, persistent), so a cell's occupancy follows its count.
 //   MODE 0  every changed valid VPL adds +1 / -1 to its cell's count and to hdr.valid_vpls; flags a VPL outside
-//           the root cube (1), a removed VPL whose cell held none (2), an added flux over the grid's headroom (8)
-//   MODE 1  (after 0) sets or clears each changed VPL's cell bit from the cell's final count; flags a change (4)
-//   MODE 2  one invocation: the VPL counts, and whether the grid still suits them (8: L or the exponents)
+//           the root cube, a removed VPL whose cell held none, an added flux over the grid's headroom
+//           (lgh/update_status.glsl)
+//   MODE 1  (after 0) sets or clears each changed VPL's cell bit from the cell's final count; flags a change
+//   MODE 2  one invocation: the VPL counts, and whether the grid still suits them (L or the exponents)
 //   MODE 3  (after a build) the counts of all VPLs vpls[0..count) from zero
 #define LGH_HEADER_WRITE
 layout(local_size_x = 64) in;
 #include "lgh/common.glsl"
 #include "lgh/update_links.glsl"
+#include "lgh/update_status.glsl"
 
 layout(constant_id = 0) const uint MODE = 0u;
 layout(push_constant, scalar) uniform Push {
@@ -19,7 +21,7 @@ layout(push_constant, scalar) uniform Push {
     uint64_t added;       // Vpl[n_added]
     uint64_t counts;      // uint per level-1 cell, x fastest
     uint64_t bits;
-    uint64_t state;       // uint flags
+    uint64_t state;       // the status buffer
     uint n_removed;       // MODE 3: the VPL count
     uint n_added;
     uint vpl_count;       // MODE 2: VPLs read after the change (valid or not)
@@ -45,7 +47,7 @@ void main() {
         hdr.vpl_count = n;
         hdr.invalid_vpls = n - valid;
         uint levels = min(lgh_level_count(valid), max(pc.max_levels, 1u));
-        if (levels > hdr.levels || levels + 2u <= hdr.levels || valid > pc.max_valid) atomicOr(state.v[0], 8u);
+        if (levels > hdr.levels || levels + 2u <= hdr.levels || valid > pc.max_valid) atomicOr(state.v[k_status_word], k_status_grid_refused);
         return;
     }
     uint i = linear_invocation_index();
@@ -63,12 +65,12 @@ void main() {
         if (lgh_vpl_valid(w.position, w.flux) && inside_root(v.position) && inside_root(w.position) &&
             lgh_locate(v.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, fv) ==
                 lgh_locate(w.position, hdr.origin, hdr.inv_h1, hdr.level[0].res, fw)) {
-            if (!removal && MODE == 0u && max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[0], 8u);
+            if (!removal && MODE == 0u && max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[k_status_word], k_status_grid_refused);
             return;
         }
     }
     if (!inside_root(v.position)) {
-        atomicOr(state.v[0], 1u);
+        atomicOr(state.v[k_status_word], k_status_outside_root);
         return;
     }
     LghLevel l1 = hdr.level[0];
@@ -80,9 +82,9 @@ void main() {
         atomicAdd(counts.v[ci], 1u);
     } else if (MODE == 0u) {
         if (removal) {
-            if (atomicAdd(counts.v[ci], 0xffffffffu) == 0u) atomicOr(state.v[0], 2u);
+            if (atomicAdd(counts.v[ci], 0xffffffffu) == 0u) atomicOr(state.v[k_status_word], k_status_unknown_removal);
         } else {
-            if (max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[0], 8u);
+            if (max(v.flux.x, max(v.flux.y, v.flux.z)) > pc.max_flux) atomicOr(state.v[k_status_word], k_status_grid_refused);
             atomicAdd(counts.v[ci], 1u);
         }
         // The valid count changes by one per counted VPL: one atomic per subgroup, not one per VPL on one word.
@@ -94,6 +96,6 @@ void main() {
         UintRef bits = UintRef(pc.bits);
         // Every invocation of one cell reads the same final count, so they all agree on its bit.
         uint old = counts.v[ci] > 0u ? atomicOr(bits.v[bit >> 5u], m) : atomicAnd(bits.v[bit >> 5u], ~m);
-        if (((old & m) != 0u) != (counts.v[ci] > 0u)) atomicOr(state.v[0], 4u);
+        if (((old & m) != 0u) != (counts.v[ci] > 0u)) atomicOr(state.v[k_status_word], k_status_layout_changed);
     }
 }

@@ -37,7 +37,7 @@ struct GridLight {
     vec3 intensity;   // sum w flux (W): energy is conserved, each VPL's weights sum to 1 per level
     float weight;     // sum w
     vec3 normal;      // sum w l n / sum w l, not renormalised: its length (<= 1) is a coherence factor
-    uint vertex;      // storage index of its vertex (raw sums, keys)
+    uint vertex;      // storage index of its vertex (raw sums, keys); after an update, its slot (render/lgh/update.h)
     vec3 spread;      // per-axis standard deviation sigma of the VPL positions (luminance-weighted), >= 0
     float spacing;    // h_l of its level
     vec3 normal_abs;  // sum w l |n| / sum w l per axis, >= |normal| per axis, summing to [1, sqrt 3]
@@ -48,8 +48,8 @@ struct GridLight {
 struct LghLevel {
     uint first;        // first stored vertex (raw sums, keys)
     uint count;        // stored vertices (corners of occupied cells and their coarse dilations)
-    uint light_first;  // first GridLight in the instance buffer
-    uint light_count;  // non-empty vertices (weight > 0 and some intensity)
+    uint light_first;  // first GridLight in the instance buffer (0 after an update: lights by slot)
+    uint light_count;  // non-empty vertices (weight > 0 and some intensity; after an update: stored vertices)
     uint res;          // vertices per axis, 2^(L-l) + 1
     uint row_words;    // 32-bit occupancy words per row of `res` vertices
     uint word_offset;  // first word of the level's occupancy bitmap in the concatenated bitmap
@@ -68,7 +68,7 @@ struct LghHeader {
     uint invalid_vpls;     // ignored: non-finite position or non-finite or negative flux
     uint cells;            // occupied level-1 cells
     uint vertices;         // stored vertices, all levels (clamped to the capacity)
-    uint lights;           // grid lights, all levels
+    uint lights;           // grid lights, all levels (after an update: slots in use, empty ones among them)
     uint required_vertices;  // vertices the build needed (> capacity: overflow, grow and rebuild)
     uint overflow;         // 1 when required_vertices exceeded the storage capacity
     uint heavy_vertices;   // level-1 vertices gathered in chunks (more than k VPLs in their 8 cells)
@@ -380,6 +380,27 @@ GRID_FN GridLight lgh_make_light(LghSums s, uint level, uvec3 v, float h, vec3 o
     g.spread = sqrt(var) * h;
     g.spacing = h;
     g.normal_abs = max(nabs, abs(nrm));
+    g.pad0 = 0u;
+    return g;
+}
+
+// Whether a grid light adds light (lgh_sums_emit of its sums): the splat skips the others. After a dynamic update
+// the instance buffer holds a light per vertex slot, and a slot whose vertex does not emit, or is gone, holds one
+// of weight 0 (lgh_empty_light).
+GRID_FN bool lgh_light_emits(GridLight g) {
+    return g.weight > 0.0f && max(g.intensity.x, max(g.intensity.y, g.intensity.z)) > 0.0f;
+}
+GRID_FN GridLight lgh_empty_light(uint level, uint vertex) {
+    GridLight g;
+    g.centre = vec3(0.0f);
+    g.level = level;
+    g.intensity = vec3(0.0f);
+    g.weight = 0.0f;
+    g.normal = vec3(0.0f);
+    g.vertex = vertex;
+    g.spread = vec3(0.0f);
+    g.spacing = 0.0f;
+    g.normal_abs = vec3(0.0f);
     g.pad0 = 0u;
     return g;
 }

@@ -64,8 +64,18 @@ void main() {
         centre = vpls[i].position;
         level = 0u;
     } else {
-        centre = lights[i].centre;
-        level = lights[i].level;
+        GridLight g = lights[i];
+        if (!lgh_light_emits(g)) {   // an empty slot of an updated hierarchy: not drawn
+            SplatQuad e;
+            e.rect = vec4(1.0, 1.0, -1.0, -1.0);
+            e.near_z = e.far_z = 0.0;
+            e.bounded = 1u;
+            e.pad = 0u;
+            quads[i] = e;
+            return;
+        }
+        centre = g.centre;
+        level = g.level;
     }
     vec2 pad = 2.0 / vec2(frame.width, frame.height);
     float support = lgh_splat_support(p, level);
@@ -78,7 +88,8 @@ void main() {
     q.bounded = support >= 0.0 ? 1u : 0u;
     q.far_z = q.bounded != 0u ? splat_far_depth(frame.camera.view_proj, centre, support) : q.near_z;
     q.pad = 0u;
-    // Interleaved sampling: light j of its level lights only tile j mod n^2; its screen rectangle moves into that
+    // Interleaved sampling: light j of its level lights only tile j mod n^2 (after an update light_first is 0: j is
+    // the light's slot, which it keeps from update to update); its screen rectangle moves into that
     // tile (screen pixel centre x + 0.5 -> tile pixel centre (x - tx) / n + 0.5 of tile column tx), clamped to the
     // tile so that it never reaches a neighbour.
     if (pc.interleave > 1u && rect.x <= rect.z) {

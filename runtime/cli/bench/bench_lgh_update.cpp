@@ -156,6 +156,7 @@ rt::Result<GpuSnapshot> snapshot(vk::Context& ctx, const lgh::LghStorage& storag
     GL_TRY_ASSIGN(s.keys, storage.read_keys(ctx, s.header));
     GL_TRY_ASSIGN(s.sums, storage.read_fixed(ctx, s.header));
     GL_TRY_ASSIGN(s.lights, storage.read_lights(ctx, s.header));
+    s.header = storage.build_light_ranges(s.header, s.lights);
     s.header.heavy_vertices = s.header.heavy_chunks = 0;
     return s;
 }

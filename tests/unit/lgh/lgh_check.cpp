@@ -32,6 +32,7 @@ rt::Result<Built> download(render::vk::Context& ctx, const LghStorage& storage, 
     Built b;
     b.header = h;
     GL_TRY_ASSIGN(b.lights, storage.read_lights(ctx, b.header));
+    b.header = storage.build_light_ranges(b.header, b.lights);   // after an update, as a build lays them out
     GL_TRY_ASSIGN(b.keys, storage.read_keys(ctx, b.header));
     if (h.fixed_point) {
         GL_TRY_ASSIGN(b.fixed, storage.read_fixed(ctx, b.header));

@@ -60,6 +60,31 @@ protected:
         EXPECT_EQ(lgh_test::compare(a, b, 0.0), "");
         ASSERT_EQ(a.lights.size(), b.lights.size());
         EXPECT_EQ(std::memcmp(a.lights.data(), b.lights.data(), a.lights.size() * sizeof(shared::GridLight)), 0);
+        expect_instance_lights(up, a);
+    }
+    // The instance buffer the splat draws (after an update: a light per vertex slot): each stored vertex has a slot
+    // of its own, and nothing emits but the lights at those slots — a vanished vertex's slot holds an empty light.
+    void expect_instance_lights(GpuLghUpdater& up, const Built& a) {
+        const render::lgh::LghStorage& st = up.storage();
+        auto raw = st.read_instance_lights(ctx(), up.header());
+        auto slots = st.read_slots(ctx(), up.header());
+        ASSERT_TRUE(raw.ok() && slots.ok());
+        EXPECT_EQ(slots->size(), a.keys.size());
+        std::vector<uint8_t> live(raw->size(), 0);
+        for (uint32_t slot : *slots) {
+            ASSERT_LT(slot, raw->size()) << "the header's lights cover every slot in use";
+            EXPECT_EQ(live[slot], 0) << "slot " << slot << " taken twice";
+            live[slot] = 1;
+        }
+        size_t emitting = 0;
+        for (size_t i = 0; i < raw->size(); ++i) {
+            const bool emits = shared::lgh_light_emits((*raw)[i]);
+            if (!live[i]) {
+                EXPECT_FALSE(emits) << "a light at unused slot " << i;
+            }
+            emitting += emits ? 1 : 0;
+        }
+        EXPECT_EQ(emitting, a.lights.size());
     }
 };
 
@@ -188,6 +213,53 @@ TEST_F(LghUpdateGpu, ChangesTheGridCannotTakeRebuildAndSayWhy) {
     EXPECT_FALSE(st3->rebuilt) << st3->reason;
     EXPECT_EQ(st3->status, 0u);
     expect_fresh(up, dimmed, "after dimming");
+}
+
+// Vertices keep their slots; a vanished vertex's slot goes on the free list and a new vertex takes it. An emitter
+// moved back and forth (cells emptied and occupied at every step) therefore never needs more slots than its second
+// step did, and never outgrows the storage's room (without reuse every step would hand out new slots).
+TEST_F(LghUpdateGpu, AnEmitterMovedBackAndForthReusesTheFreedSlots) {
+    std::mt19937 rng(5);
+    const glm::vec3 lo(-2.0f, 0.0f, -1.0f), hi(3.0f, 2.5f, 1.5f);
+    std::vector<shared::Vpl> vpls;
+    for (uint32_t e = 0; e < 8; ++e) {
+        const glm::vec3 c = lgh_test::make_vpl(rng, lo + 0.5f, hi - 0.5f).position;
+        for (int i = 0; i < 400; ++i) {
+            shared::Vpl v = lgh_test::make_vpl(rng, c - 0.3f, c + 0.3f);
+            v.emitter = e;
+            vpls.push_back(v);
+        }
+    }
+    const uint32_t capacity = uint32_t(vpls.size());
+    auto all = render::lgh::upload_vpls(ctx(), vpls, capacity, capacity);
+    ASSERT_TRUE(all.ok()) << all.error().message;
+    GpuLghUpdater up(ctx(), test::pipeline_cache(ctx()));
+    ASSERT_TRUE(up.build(all->vpls, all->count, capacity).ok());
+    uint32_t slots_after_two = 0;
+    for (int step = 1; step <= 16; ++step) {
+        std::vector<shared::Vpl> removed, added;
+        const glm::vec3 by(step % 2 ? 0.2f : -0.2f, 0.0f, 0.1f * (step % 2 ? 1.0f : -1.0f));
+        for (shared::Vpl& v : vpls) {
+            if (v.emitter != 3) continue;
+            removed.push_back(v);
+            v.position += by;
+            added.push_back(v);
+        }
+        auto next = render::lgh::upload_vpls(ctx(), vpls, capacity, capacity);
+        ASSERT_TRUE(next.ok());
+        auto st = up.update(upload(removed), uint32_t(removed.size()), upload(added), uint32_t(added.size()),
+                            next->vpls, next->count, capacity, true);
+        ASSERT_TRUE(st.ok()) << st.error().message;
+        ASSERT_FALSE(st->rebuilt) << "step " << step << ": " << st->reason;
+        EXPECT_NE(st->status & render::lgh::k_update_layout_changed, 0u) << "the emitter empties and occupies cells";
+        // The header's lights after an update: the slots handed out.
+        if (step == 2) slots_after_two = up.header().lights;
+        if (step > 2 && step % 2 == 0) {
+            EXPECT_EQ(up.header().lights, slots_after_two) << "step " << step;
+        }
+        if (step % 4 == 0) expect_fresh(up, vpls, rt::str("step ", step));
+    }
+    EXPECT_GT(slots_after_two, up.header().vertices) << "some slots are free (their lights empty)";
 }
 
 TEST_F(LghUpdateGpu, FloatSumsAreRefused) {
