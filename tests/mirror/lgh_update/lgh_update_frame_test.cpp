@@ -53,7 +53,8 @@ rt::Settings update_settings(bool update) {
 
 render::FrameRequest request() {
     render::FrameRequest fr;
-    fr.exports = {"vpls", "lgh", "indirect.unshadowed"};
+    fr.exports = {"vpls", "lgh", "indirect.unshadowed", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo",
+                  "gbuffer.motion", "gbuffer.ids", "gbuffer.emission"};
     return fr;
 }
 
@@ -69,6 +70,7 @@ struct Sequence {
     render::Extractor ex;
     render::ExtractRequest req;
     std::unique_ptr<render::GpuRenderer> gpu;
+    render::FrameSnapshot snap;   // the last frame's
     Sequence(render::vk::Context& ctx, int width, int height, const rt::Settings& settings) {
         req.width = width;
         req.height = height;
@@ -80,7 +82,7 @@ struct Sequence {
     }
     rt::Result<render::FrameOutputs> next(const rt::Scene& scene, const render::FrameRequest& fr = request()) {
         ++req.frame;
-        GL_TRY_ASSIGN(const render::FrameSnapshot snap, ex.extract(scene, req));
+        GL_TRY_ASSIGN(snap, ex.extract(scene, req));
         return gpu->render(snap, fr);
     }
 };
@@ -100,6 +102,33 @@ void expect_mirror(const render::FrameOutputs& f, const std::string& when) {
     EXPECT_EQ(std::memcmp(cpu->lights.data(), lights.data(), lights.size() * sizeof(shared::GridLight)), 0);
 }
 
+// The frame's unshadowed indirect light against the CPU renderer's from the same snapshot, fed the frame's G-buffer,
+// VPLs and exported grid lights (a build's layout): after an update the GPU draws the lights by slot, empty slots
+// among them, and must add the same light.
+void expect_splat_mirror(const render::FrameSnapshot& snap, const render::FrameOutputs& f, const std::string& when) {
+    SCOPED_TRACE(when);
+    render::cpu::GBufferImages gb = test::gbuffer_of(f);
+    gb.ids = f.images.at("gbuffer.ids");
+    gb.emission = f.images.at("gbuffer.emission");
+    const auto vpls = buffer_of<shared::Vpl>(f, "vpls");
+    const auto header = buffer_of<shared::LghHeader>(f, "lgh.header").at(0);
+    const auto lights = buffer_of<shared::GridLight>(f, "lgh.lights");
+    render::cpu::StageInputs in;
+    in.gbuffer = &gb;
+    in.vpls = &vpls;
+    in.lgh_header = &header;
+    in.lgh_lights = &lights;
+    render::cpu::CpuRenderer cpu;
+    render::FrameRequest req;
+    req.exports = {"indirect.unshadowed"};
+    auto c = cpu.render(snap, req, in);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    const rt::Image& gpu = f.images.at("indirect.unshadowed");
+    std::vector<uint8_t> mask(size_t(gpu.width) * gpu.height);
+    for (size_t p = 0; p < mask.size(); ++p) mask[p] = gb.position.rgba[p * 4 + 3] > 0.0f;
+    EXPECT_LE(test::masked_relmse(gpu, c->images.at("indirect.unshadowed"), mask), 1e-8);
+}
+
 TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     std::vector<ecs::Entity> lights;
     rt::Scene scene = scene_with_emitters(lights);
@@ -109,6 +138,7 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     EXPECT_NE(f0->plan.find("'lgh-sort'"), std::string::npos);
     EXPECT_EQ(f0->counters.at("vpl.regenerated_emitters"), 5.0);
     expect_mirror(*f0, "first frame");
+    expect_splat_mirror(seq.snap, *f0, "first frame");
 
     // One light moves: only its emitter's paths are traced again, and the hierarchy is updated.
     move_light(scene, lights[2], glm::vec3(0.04f, -0.05f, 0.03f));
@@ -121,6 +151,7 @@ TEST_F(GpuTest, OneEmitterChangedUpdatesTheLghInPlace) {
     EXPECT_NE(f1->plan.find("'lgh-update-level1'"), std::string::npos);
     EXPECT_NE(f1->plan.find("'vpl-save'"), std::string::npos);
     expect_mirror(*f1, "after the update");
+    expect_splat_mirror(seq.snap, *f1, "after the update");
     // The same VPLs as tracing every emitter again (the slots of the others were kept).
     {
         Sequence fresh(ctx(), 24, 24, update_settings(true));

@@ -217,7 +217,8 @@ TEST_F(LghUpdateGpu, ChangesTheGridCannotTakeRebuildAndSayWhy) {
 
 // Vertices keep their slots; a vanished vertex's slot goes on the free list and a new vertex takes it. An emitter
 // moved back and forth (cells emptied and occupied at every step) therefore never needs more slots than its second
-// step did, and never outgrows the storage's room (without reuse every step would hand out new slots).
+// step did, and never outgrows the storage's room (without reuse every step would hand out new slots). Some vertices
+// do not emit, so the build's compacted lights are not already one per vertex: the first update lays them out.
 TEST_F(LghUpdateGpu, AnEmitterMovedBackAndForthReusesTheFreedSlots) {
     std::mt19937 rng(5);
     const glm::vec3 lo(-2.0f, 0.0f, -1.0f), hi(3.0f, 2.5f, 1.5f);
@@ -227,6 +228,7 @@ TEST_F(LghUpdateGpu, AnEmitterMovedBackAndForthReusesTheFreedSlots) {
         for (int i = 0; i < 400; ++i) {
             shared::Vpl v = lgh_test::make_vpl(rng, c - 0.3f, c + 0.3f);
             v.emitter = e;
+            if (e == 1) v.flux = glm::vec3(0.0f);   // valid VPLs of no flux: vertices that weigh but do not emit
             vpls.push_back(v);
         }
     }
@@ -235,6 +237,7 @@ TEST_F(LghUpdateGpu, AnEmitterMovedBackAndForthReusesTheFreedSlots) {
     ASSERT_TRUE(all.ok()) << all.error().message;
     GpuLghUpdater up(ctx(), test::pipeline_cache(ctx()));
     ASSERT_TRUE(up.build(all->vpls, all->count, capacity).ok());
+    ASSERT_LT(up.header().lights, up.header().vertices) << "the build compacted the emitting vertices' lights";
     uint32_t slots_after_two = 0;
     for (int step = 1; step <= 16; ++step) {
         std::vector<shared::Vpl> removed, added;
