@@ -290,6 +290,7 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
         render::Extractor ex;
         std::unique_ptr<render::GpuRenderer> gpu;
         std::vector<double> ms, lgh_ms;   // VPL + LGH passes, LGH passes alone
+        std::vector<std::map<std::string, double>> pass_ms;   // per frame: each LGH pass that ran
         double regenerated = 0, updated = 0;
     };
     Run runs[2];   // 0: lgh.update=on, 1: off
@@ -325,6 +326,9 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
             }
             runs[k].ms.push_back(ms);
             runs[k].lgh_ms.push_back(lgh_ms);
+            std::map<std::string, double>& frame_pass = runs[k].pass_ms.emplace_back();
+            for (const auto& p : out.passes)
+                if (p.name.rfind("lgh-", 0) == 0 && p.name.rfind("lgh-splat", 0) != 0) frame_pass[p.name] += p.gpu_ms;
             runs[k].regenerated += out.counters.at("vpl.regenerated_emitters");
             runs[k].updated += out.counters.at("lgh.updated");
         }
@@ -336,14 +340,22 @@ rt::Status frame_part(uint32_t n, uint32_t emitters, int reps, cli::BenchReport&
     // The LGH's share alone: the update of one emitter's VPLs against the rebuild of all (with one emitter of 100,
     // 1 % of the VPLs changed, spread over the room as a light's bounces are).
     report.figure("frame_lgh_update_vs_rebuild", cli::median(runs[0].lgh_ms) / cli::median(runs[1].lgh_ms));
-    for (int k = 0; k < 2; ++k)
-        report.rows.push_back(cli::BenchRow{{"device", "gpu frame"},
-                                            {"lgh.update", k == 0 ? "on" : "off"},
-                                            {"emitters", double(emitters)},
-                                            {"vpl_lgh_ms", cli::median(runs[k].ms)},
-                                            {"lgh_ms", cli::median(runs[k].lgh_ms)},
-                                            {"regenerated_emitters_per_frame", runs[k].regenerated / double(reps)},
-                                            {"updated_frames", runs[k].updated}});
+    for (int k = 0; k < 2; ++k) {
+        cli::BenchRow row{{"device", "gpu frame"},
+                          {"lgh.update", k == 0 ? "on" : "off"},
+                          {"emitters", double(emitters)},
+                          {"vpl_lgh_ms", cli::median(runs[k].ms)},
+                          {"lgh_ms", cli::median(runs[k].lgh_ms)},
+                          {"regenerated_emitters_per_frame", runs[k].regenerated / double(reps)},
+                          {"updated_frames", runs[k].updated}};
+        std::map<std::string, std::vector<double>> per_pass;   // medians over the frames, 0 where a pass did not run
+        for (const auto& frame_pass : runs[k].pass_ms)
+            for (const auto& [name, t] : frame_pass) per_pass[name];
+        for (auto& [name, v] : per_pass)
+            for (const auto& frame_pass : runs[k].pass_ms) v.push_back(frame_pass.count(name) ? frame_pass.at(name) : 0.0);
+        for (const auto& [name, v] : per_pass) row.emplace_back(name + "_ms", cli::median(v));
+        report.rows.push_back(std::move(row));
+    }
     report.notes.push_back(rt::str("frame: cornell at 160x90 with ", emitters, " point-light emitters sharing vpl.count ",
                                    n, ", lgh.shadows off, one light moved 1 cm per frame; the vpl-* and lgh-* passes "
                                    "(less the splat) per frame, medians of ", reps, " frames after two"));
