@@ -506,10 +506,12 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             Recorder r(*ctx, pc.cmd(), header_buf);
             const VkDeviceAddress sa = r.address(pc.buffer(d.scratch));
             for (uint32_t l = 2; l <= cap.max_levels; ++l) {
-                const GatherDirtyPush push{r.address(pc.buffer(d.bits)), r.address(pc.buffer(d.ranks)),
-                                           r.address(pc.buffer(d.keys)), r.address(pc.buffer(d.sums)),
-                                           r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.lights)), sa + us.dirty, sa + us.class_len + k_dirty_len_word * 4,
-                                           sa + us.dirty_cells, n_changed, cap.max_levels, l};
+                const GatherDirtyPush push{r.address(pc.buffer(d.bits)),  r.address(pc.buffer(d.ranks)),
+                                           r.address(pc.buffer(d.keys)),  r.address(pc.buffer(d.sums)),
+                                           r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.lights)),
+                                           sa + us.dirty,                 sa + us.class_len + k_dirty_len_word * 4,
+                                           sa + us.dirty_cells,           n_changed,
+                                           cap.max_levels,                l};
                 for (uint32_t by_list = 0; by_list < 2; ++by_list) {   // one of the two has 0 groups
                     r.use(up.gather[by_list], push);
                     r.indirect(pc.buffer(d.args), 2 * (l - 2) + (by_list ? 0 : 1));

@@ -15,6 +15,25 @@ render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::
     return gb;
 }
 
+rt::Result<render::FrameOutputs> cpu_render_from_gpu(const render::FrameSnapshot& snap, const render::FrameOutputs& gpu,
+                                                     std::vector<std::string> exports) {
+    render::cpu::GBufferImages gb = gbuffer_of(gpu);
+    gb.ids = gpu.images.at("gbuffer.ids");
+    gb.emission = gpu.images.at("gbuffer.emission");
+    const auto vpls = buffer_of<shared::Vpl>(gpu, "vpls");
+    const auto header = buffer_of<shared::LghHeader>(gpu, "lgh.header").at(0);
+    const auto lights = buffer_of<shared::GridLight>(gpu, "lgh.lights");
+    render::cpu::StageInputs in;
+    in.gbuffer = &gb;
+    in.vpls = &vpls;
+    in.lgh_header = &header;
+    in.lgh_lights = &lights;
+    render::cpu::CpuRenderer cpu;
+    render::FrameRequest req;
+    req.exports = std::move(exports);
+    return cpu.render(snap, req, in);
+}
+
 GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int width, int height,
                           const rt::Settings& settings, std::vector<std::string> exports) {
     RenderSetup setup;

@@ -46,6 +46,11 @@ GpuFrame render_gpu_frame(render::vk::Context& ctx, const rt::Scene& scene, int 
 // prefix "interleave.gbuffer." for the de-interleaved one.
 render::cpu::GBufferImages gbuffer_of(const render::FrameOutputs& o, const std::string& prefix = "gbuffer.");
 
+// The CPU renderer's frame from the same snapshot, fed the GPU frame's G-buffer (position, normal, albedo, motion,
+// ids, emission), VPLs and LGH ("lgh.header", "lgh.lights"): those exports must be in `gpu`. Exports `exports`.
+rt::Result<render::FrameOutputs> cpu_render_from_gpu(const render::FrameSnapshot& snap, const render::FrameOutputs& gpu,
+                                                     std::vector<std::string> exports);
+
 // 1 where the pixel and its 8 neighbours show the same instance in both id images (r = instance + 1), else 0.
 std::vector<uint8_t> interior_mask(const rt::Image& ids_a, const rt::Image& ids_b);
 // Pixels that show geometry (r > 0) in an id image.

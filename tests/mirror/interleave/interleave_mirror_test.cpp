@@ -208,24 +208,11 @@ TEST_F(GpuTest, OddSizedFramesMatchTheCpuRenderer) {
                              {"vpls", "lgh", "gbuffer.ids", "gbuffer.position", "gbuffer.normal", "gbuffer.albedo",
                               "gbuffer.emission", "gbuffer.motion", "indirect", "interleave.splat"});
         const render::FrameOutputs& o = f.out;
-        render::cpu::GBufferImages gb = gbuffer_of(o, "gbuffer.");
-        gb.ids = o.images.at("gbuffer.ids");
-        gb.emission = o.images.at("gbuffer.emission");
-        const auto vpls = buffer_of<shared::Vpl>(o, "vpls");
-        const auto header = buffer_of<shared::LghHeader>(o, "lgh.header").at(0);
-        const auto lights = buffer_of<shared::GridLight>(o, "lgh.lights");
-        render::cpu::StageInputs in;
-        in.gbuffer = &gb;
-        in.vpls = &vpls;
-        in.lgh_header = &header;
-        in.lgh_lights = &lights;
-        render::cpu::CpuRenderer cpu;
-        render::FrameRequest req;
-        req.exports = {"indirect", "interleave.splat"};
-        auto c = cpu.render(f.snap, req, in);
+        auto c = test::cpu_render_from_gpu(f.snap, o, {"indirect", "interleave.splat"});
         ASSERT_TRUE(c.ok()) << c.error().message;
-        const double es = relmse_geometry(o.images.at("interleave.splat"), c->images.at("interleave.splat"), gb.position);
-        const double e = relmse_geometry(o.images.at("indirect"), c->images.at("indirect"), gb.position);
+        const rt::Image& position = o.images.at("gbuffer.position");
+        const double es = relmse_geometry(o.images.at("interleave.splat"), c->images.at("interleave.splat"), position);
+        const double e = relmse_geometry(o.images.at("indirect"), c->images.at("indirect"), position);
         std::printf("257x131, n = %d: re-interleaved splat relmse %.3g, indirect relmse %.3g\n", n, es, e);
         EXPECT_LE(es, 1e-6);
         EXPECT_LE(e, 1e-3);

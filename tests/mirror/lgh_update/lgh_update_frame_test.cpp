@@ -107,25 +107,12 @@ void expect_mirror(const render::FrameOutputs& f, const std::string& when) {
 // among them, and must add the same light.
 void expect_splat_mirror(const render::FrameSnapshot& snap, const render::FrameOutputs& f, const std::string& when) {
     SCOPED_TRACE(when);
-    render::cpu::GBufferImages gb = test::gbuffer_of(f);
-    gb.ids = f.images.at("gbuffer.ids");
-    gb.emission = f.images.at("gbuffer.emission");
-    const auto vpls = buffer_of<shared::Vpl>(f, "vpls");
-    const auto header = buffer_of<shared::LghHeader>(f, "lgh.header").at(0);
-    const auto lights = buffer_of<shared::GridLight>(f, "lgh.lights");
-    render::cpu::StageInputs in;
-    in.gbuffer = &gb;
-    in.vpls = &vpls;
-    in.lgh_header = &header;
-    in.lgh_lights = &lights;
-    render::cpu::CpuRenderer cpu;
-    render::FrameRequest req;
-    req.exports = {"indirect.unshadowed"};
-    auto c = cpu.render(snap, req, in);
+    auto c = test::cpu_render_from_gpu(snap, f, {"indirect.unshadowed"});
     ASSERT_TRUE(c.ok()) << c.error().message;
     const rt::Image& gpu = f.images.at("indirect.unshadowed");
+    const rt::Image& position = f.images.at("gbuffer.position");
     std::vector<uint8_t> mask(size_t(gpu.width) * gpu.height);
-    for (size_t p = 0; p < mask.size(); ++p) mask[p] = gb.position.rgba[p * 4 + 3] > 0.0f;
+    for (size_t p = 0; p < mask.size(); ++p) mask[p] = position.rgba[p * 4 + 3] > 0.0f;
     EXPECT_LE(test::masked_relmse(gpu, c->images.at("indirect.unshadowed"), mask), 1e-8);
 }
 
