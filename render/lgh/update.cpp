@@ -39,7 +39,7 @@ struct CellsPush {
     uint32_t count_capacity;
 };
 struct SlotsPush {
-    uint64_t old_header, old_bits, old_ranks, old_slots, bits, ranks, keys, slots, sums, lights, status, free_slots;
+    uint64_t old_header, old_bits, old_ranks, old_slots, bits, keys, slots, sums, lights, status, free_slots;
     uint32_t capacity, first;
 };
 struct LightRangesPush {
@@ -388,14 +388,13 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
 
     // --- lgh-update-slots
     struct SlotsData {
-        BufferHandle header, bits, ranks, keys, old_slots, slots, free, sums, lights, status, scratch, args;
+        BufferHandle header, bits, keys, old_slots, slots, free, sums, lights, status, scratch, args;
     };
     const SlotsData& sd = g.add_pass<SlotsData>(
         "lgh-update-slots",
         [&](graph::Builder& b, SlotsData& d) {
             d.header = b.write(h.header, Access::storage_read_write_compute);   // the light ranges
             d.bits = b.read(h.bits, Access::storage_read_compute);
-            d.ranks = b.read(h.ranks, Access::storage_read_compute);
             d.keys = b.read(h.keys, Access::storage_read_compute);
             if (!first) d.old_slots = b.read(h.slots, Access::storage_read_compute);
             d.slots = b.write(sh.spare, Access::storage_write_compute);
@@ -412,7 +411,7 @@ rt::Result<LghHandles> add_lgh_update(graph::FrameGraph& g, const LghEnv& env, c
             const VkDeviceAddress status_address = r.address(pc.buffer(d.status));
             const SlotsPush push{sa + us.old_header, sa + us.old_bits, sa + us.old_ranks,
                                  first ? 0 : r.address(pc.buffer(d.old_slots)), r.address(pc.buffer(d.bits)),
-                                 r.address(pc.buffer(d.ranks)), r.address(pc.buffer(d.keys)),
+                                 r.address(pc.buffer(d.keys)),
                                  r.address(pc.buffer(d.slots)), r.address(pc.buffer(d.sums)),
                                  r.address(pc.buffer(d.lights)), status_address, r.address(pc.buffer(d.free)),
                                  cap.vertices, first ? 1u : 0u};

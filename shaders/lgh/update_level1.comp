@@ -10,7 +10,7 @@
 //           gathers. The 8 cells around a vertex are one of each class: the thread of the last class among its
 //           touched cells also writes the vertex's light (at its slot). A corner no longer in the layout is left
 //           out (its cells lost all their VPLs, so its old sums were exactly the removed VPLs' contributions;
-//           lgh-update-layout emptied its light).
+//           lgh-update-slots emptied its light).
 //   MODE 1  (after the classes) touched cell t's list head reset to 0 (the heads stay 0 between updates).
 // The sums and lights of vertex i are at its slot (render/lgh/storage.h). Fixed point only.
 layout(local_size_x = 64) in;

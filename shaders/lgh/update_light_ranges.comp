@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// lgh-update-layout, after the slots (issue D1): the header's light ranges for lights by slot (render/lgh/storage.h):
+// lgh-update-slots, last step (issue D1): the header's light ranges for lights by slot (render/lgh/storage.h):
 // every slot in use is drawn (empty ones are skipped by the splat), light_first 0 (a light's interleave tile follows
 // its slot), light_count a level's stored vertices. Slots used up: the update is void (overflow, rebuilt). And the
 // free-slot count back to 0 when lgh/update_slots.comp took it below.

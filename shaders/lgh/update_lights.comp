@@ -3,7 +3,7 @@
 // lgh-update-lights (issue D1), after the first update since a build only: the build compacted the lights of the
 // emitting vertices, an update keeps a light per vertex slot (render/lgh/storage.h), so every stored vertex's light
 // is written at its slot once. (Later updates write the lights of the vertices they change, in lgh-update-level1 and
-// lgh-update-gather; the slots of vanished vertices got empty lights in lgh-update-layout.)
+// lgh-update-gather; the slots of vanished vertices got empty lights in lgh-update-slots.)
 layout(local_size_x = 64) in;
 #define LGH_FIXED 1
 #include "lgh/common.glsl"

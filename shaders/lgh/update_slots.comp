@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// lgh-update-layout, last step (issue D1): where the vertices of the new layout keep their sums and lights (the old
+// lgh-update-slots (issue D1): where the vertices of the new layout keep their sums and lights (the old
 // layout's slots are those of pc.old_slots, or its vertex indices when it is a build's: pc.first).
 //   MODE 0  thread = one word of the vertex bitmap (all levels): a vertex only the old word holds is gone, its slot
 //           gets an empty light (shared lgh_empty_light, which the splat skips) and goes on the free-slot list
@@ -21,8 +21,7 @@ layout(push_constant, scalar) uniform Push {
     uint64_t old_bits;    // the old bitmap and ranks
     uint64_t old_ranks;
     uint64_t old_slots;   // the old layout's slots (not read with pc.first)
-    uint64_t bits;        // the new layout's bitmap and ranks
-    uint64_t ranks;
+    uint64_t bits;        // the new layout's bitmap
     uint64_t keys;        // the new layout's keys
     uint64_t slots;       // written
     uint64_t sums;
