@@ -29,7 +29,9 @@ rt::Image cpu_lgh_splat(const GBufferImages& g, std::span<const shared::GridLigh
                         rt::Image* blended = nullptr, const shared::InterleaveLayout* interleave = nullptr);
 
 // The tile (0 .. n^2 - 1) of every light: j mod n^2 with j its index among the lights of its level, in the
-// buffer's order (each level's lights are contiguous in the LGH's instance buffer, so j = i - light_first).
+// buffer's order (each level's lights are contiguous in a build's instance buffer, so j = i - light_first; after a
+// dynamic update the GPU's j is the light's slot instead, render/lgh/storage.h, and its exported lights are in a
+// build's order).
 std::vector<uint32_t> interleave_light_tiles(std::span<const shared::GridLight> lights, uint32_t n);
 
 }  // namespace render::cpu
