@@ -184,14 +184,15 @@ rt::Result<std::vector<uint32_t>> LghStorage::read_keys(vk::Context& ctx, const 
 }
 
 namespace {
-// The sums of the vertices in storage order (at their slots after an update).
+// The raw sums of the stored vertices in storage order: at index i after a build, at slots[i] after an update.
 template <class T>
-rt::Result<std::vector<T>> read_by_slot(vk::Context& ctx, const vk::Buffer& sums, const std::vector<uint32_t>& slots,
-                                        bool by_slot, uint32_t capacity) {
-    if (!by_slot) return vk::download_vector<T>(ctx, sums, slots.size());
-    GL_TRY_ASSIGN(const std::vector<T> all, vk::download_vector<T>(ctx, sums, capacity));
-    std::vector<T> out(slots.size());
-    for (size_t i = 0; i < slots.size(); ++i) {
+rt::Result<std::vector<T>> read_vertex_sums(vk::Context& ctx, const LghStorage& s, const shared::LghHeader& h) {
+    const size_t n = std::min(h.vertices, s.capacity().vertices);
+    if (!s.by_slot()) return vk::download_vector<T>(ctx, s.sums(), n);
+    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, s.read_slots(ctx, h));
+    GL_TRY_ASSIGN(const std::vector<T> all, vk::download_vector<T>(ctx, s.sums(), s.capacity().vertices));
+    std::vector<T> out(n);
+    for (size_t i = 0; i < n; ++i) {
         if (slots[i] >= all.size()) return rt::Error{rt::str("LGH storage: vertex ", i, " has slot ", slots[i])};
         out[i] = all[slots[i]];
     }
@@ -202,15 +203,13 @@ rt::Result<std::vector<T>> read_by_slot(vk::Context& ctx, const vk::Buffer& sums
 rt::Result<std::vector<shared::LghSums>> LghStorage::read_sums(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::float32)
         return rt::Error{"LGH storage: read_sums() of a fixed-point hierarchy (use read_fixed)"};
-    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, read_slots(ctx, h));
-    return read_by_slot<shared::LghSums>(ctx, sums_, slots, by_slot_, capacity_.vertices);
+    return read_vertex_sums<shared::LghSums>(ctx, *this, h);
 }
 
 rt::Result<std::vector<shared::LghFixed>> LghStorage::read_fixed(vk::Context& ctx, const shared::LghHeader& h) const {
     if (capacity_.accumulation != Accumulation::fixed64)
         return rt::Error{"LGH storage: read_fixed() of a float hierarchy (use read_sums)"};
-    GL_TRY_ASSIGN(const std::vector<uint32_t> slots, read_slots(ctx, h));
-    return read_by_slot<shared::LghFixed>(ctx, sums_, slots, by_slot_, capacity_.vertices);
+    return read_vertex_sums<shared::LghFixed>(ctx, *this, h);
 }
 
 rt::Result<bool> LghStorage::fit(vk::Context& ctx, const shared::LghHeader& h) {

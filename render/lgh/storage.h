@@ -14,9 +14,9 @@
 //   lights  shared::GridLight[vertices], header.lights of them valid, level by level
 //   slots   uint[vertices]           after an update only: where vertex i's sums and light are (below)
 // A build stores vertex i's sums at i and compacts the lights of the emitting vertices, level by level. A dynamic
-// update keeps every vertex where it was ("by slot": vertex i's sums and its light at slots[i]; a new vertex takes
-// the next unused slot, the slot of a vanished vertex holds an empty light), so that a change rewrites only the
-// vertices it touches; the read_* functions return the contents as a build lays them out either way.
+// update keeps every vertex where it was ("by slot": vertex i's sums and its light at slots[i]; the slot of a
+// vanished vertex holds an empty light until a new vertex takes it), so that a change rewrites only the vertices it
+// touches; the read_* functions return the contents as a build lays them out either way.
 #pragma once
 #include <string>
 #include <vector>
